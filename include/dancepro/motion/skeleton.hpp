@@ -1,0 +1,26 @@
+// A skeleton as plain arrays: joint names, parents (every parent precedes its children) and rest
+// offsets from the parent, in file units. Built from a BvhFile's hierarchy.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dancepro::motion {
+
+struct BvhFile;
+
+struct Skeleton {
+  std::vector<std::string> names;
+  std::vector<int> parents;               // -1 for the root
+  std::vector<Eigen::Vector3d> offsets;   // rest offset from the parent (file units)
+
+  int joint_count() const { return static_cast<int>(names.size()); }
+  // Index of the joint called `name`, or -1.
+  int find(std::string_view name) const;
+};
+
+Skeleton skeleton_from_bvh(const BvhFile& bvh);
+
+}  // namespace dancepro::motion

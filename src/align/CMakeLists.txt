@@ -1,0 +1,3 @@
+# Sources of the align module (headers in include/dancepro/align/).
+target_sources(dancepro PRIVATE
+)

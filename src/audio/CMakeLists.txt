@@ -1,0 +1,3 @@
+# Sources of the audio module (headers in include/dancepro/audio/).
+target_sources(dancepro PRIVATE
+)

@@ -1,0 +1,3 @@
+# Sources of the augment module (headers in include/dancepro/augment/).
+target_sources(dancepro PRIVATE
+)

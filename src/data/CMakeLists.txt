@@ -1,0 +1,3 @@
+# Sources of the data module (headers in include/dancepro/data/).
+target_sources(dancepro_torch PRIVATE
+)

@@ -1,0 +1,3 @@
+# Sources of the eval module (headers in include/dancepro/eval/).
+target_sources(dancepro PRIVATE
+)

@@ -1,0 +1,3 @@
+# Sources of the motion module (headers in include/dancepro/motion/).
+target_sources(dancepro PRIVATE
+)

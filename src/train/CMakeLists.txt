@@ -1,0 +1,3 @@
+# Sources of the train module (headers in include/dancepro/train/).
+target_sources(dancepro_torch PRIVATE
+)

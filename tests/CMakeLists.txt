@@ -1,0 +1,42 @@
+# One GoogleTest executable per module (tests/<module>/ mirrors src/<module>/), registered with
+# ctest. Tests read real data from ../shared (DANCEPRO_SHARED_DIR) and write under the build tree.
+set(DANCEPRO_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared data folder")
+set(DANCEPRO_FULL_DATA_DIR "${CMAKE_BINARY_DIR}/data/aistpp-full" CACHE PATH
+    "The exported full AIST++ set (tests that need it skip when absent)")
+
+function(dancepro_test_suite module)
+  cmake_parse_arguments(ARG "TORCH" "" "SOURCES" ${ARGN})
+  if(NOT ARG_SOURCES)
+    return()  # a module whose tests are not written yet
+  endif()
+  set(target test_${module})
+  add_executable(${target} ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE dancepro_warnings dancepro_test_support GTest::gtest_main
+                        nlohmann_json::nlohmann_json)
+  if(ARG_TORCH)
+    target_link_libraries(${target} PRIVATE dancepro_torch)
+  endif()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module}
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+add_library(dancepro_test_support STATIC support/test_paths.cpp)
+target_include_directories(dancepro_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dancepro_test_support PUBLIC dancepro GTest::gtest)
+target_compile_definitions(dancepro_test_support PRIVATE
+  DANCEPRO_SHARED_DIR="${DANCEPRO_SHARED_DIR}"
+  DANCEPRO_FULL_DATA_DIR="${DANCEPRO_FULL_DATA_DIR}"
+  DANCEPRO_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+  DANCEPRO_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+
+add_subdirectory(io)
+add_subdirectory(motion)
+add_subdirectory(audio)
+add_subdirectory(augment)
+add_subdirectory(align)
+add_subdirectory(eval)
+if(DANCEPRO_WITH_TORCH)
+  add_subdirectory(nn)
+  add_subdirectory(data)
+  add_subdirectory(train)
+endif()

@@ -1,0 +1,7 @@
+# Tests of the io module, one file per source file of src/io/.
+dancepro_test_suite(io SOURCES
+  npy_test.cpp
+  atomic_file_test.cpp
+  config_test.cpp
+  error_test.cpp
+)

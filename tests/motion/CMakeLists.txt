@@ -1,0 +1,3 @@
+# Tests of the motion module, one file per source file of src/motion/.
+dancepro_test_suite(motion SOURCES
+)

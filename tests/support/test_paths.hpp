@@ -1,0 +1,30 @@
+// Where the tests find data and put their outputs.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace dancepro::test {
+
+// ../shared beside the checkout (read-only).
+std::filesystem::path shared_dir();
+// The full AIST++ export (build/data/aistpp-full); may not exist.
+std::filesystem::path full_data_dir();
+bool have_full_data();
+// A fresh, empty folder under build/test-output/ for one test.
+std::filesystem::path output_dir(const std::string& name);
+// build/bin/<tool>
+std::filesystem::path tool_path(const std::string& tool);
+
+// Runs a shell command, returns its exit code; stdout+stderr go to `output` when given.
+int run_command(const std::string& command, std::string* output = nullptr);
+
+}  // namespace dancepro::test
+
+// Skips the current test with a clear message when the full data set is absent.
+#define DANCEPRO_REQUIRE_FULL_DATA()                                                   \
+  do {                                                                                 \
+    if (!::dancepro::test::have_full_data())                                           \
+      GTEST_SKIP() << "full AIST++ set absent at " << ::dancepro::test::full_data_dir() \
+                   << " (see README: scripts/get-full-data.sh)";                       \
+  } while (0)

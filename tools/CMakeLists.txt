@@ -1,0 +1,26 @@
+# One executable per tool, each a thin shell over the library: parse arguments (CLI11), load a
+# config, call the library, report errors (io/tool.hpp). Binaries land in build/bin/.
+function(dancepro_tool name)
+  cmake_parse_arguments(ARG "TORCH" "" "" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE dancepro_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+  if(ARG_TORCH)
+    target_link_libraries(${name} PRIVATE dancepro_torch)
+  else()
+    target_link_libraries(${name} PRIVATE dancepro)
+  endif()
+endfunction()
+
+# Tools that need LibTorch say TORCH; they are skipped in a build without it.
+file(GLOB _tool_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(_torch_tools train-align train-enhance enhance)
+foreach(_source IN LISTS _tool_sources)
+  get_filename_component(_name ${_source} NAME_WE)
+  if(_name IN_LIST _torch_tools)
+    if(DANCEPRO_WITH_TORCH)
+      dancepro_tool(${_name} TORCH)
+    endif()
+  else()
+    dancepro_tool(${_name})
+  endif()
+endforeach()

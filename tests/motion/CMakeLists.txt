@@ -1,3 +1,4 @@
 # Tests of the motion module, one file per source file of src/motion/.
 dancepro_test_suite(motion SOURCES
+  bvh_reader_test.cpp
 )

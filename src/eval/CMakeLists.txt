@@ -1,3 +1,11 @@
-# Sources of the eval module (headers in include/dancepro/eval/).
+# Sources of the eval module (headers in include/dancepro/eval/): the metrics of DESIGN §6.
 target_sources(dancepro PRIVATE
+  summary.cpp
+  time_error.cpp
+  pose_error.cpp
+  kinetic_features.cpp
+  frechet_distance.cpp
+  smpl_joint_map.cpp
+  geometric_features.cpp
+  beat_align.cpp
 )

@@ -1,0 +1,110 @@
+#include "dancepro/eval/kinetic_features.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "dancepro/io/error.hpp"
+
+namespace dancepro::eval {
+namespace {
+
+using Eigen::Vector3d;
+
+constexpr double kDt = 1.0 / 60;
+const std::vector<int> kJoint0 = {0};
+
+// One joint following `f(t)` for `frames` frames.
+template <class F>
+std::vector<Vector3d> trajectory(int frames, F f) {
+  std::vector<Vector3d> p;
+  for (int t = 0; t < frames; ++t) p.push_back(f(static_cast<double>(t)));
+  return p;
+}
+
+TEST(KineticFeatures, AreZeroForAStillJoint) {
+  const auto still = trajectory(10, [](double) { return Vector3d(1, 2, 3); });
+  EXPECT_EQ(kinetic_features(still, 1, kJoint0), Eigen::Vector3d::Zero());
+}
+
+TEST(KineticFeatures, SplitUniformVelocityIntoHorizontalAndVerticalEnergy) {
+  // 0.1 units per frame in x, 0.05 in y (up): v = (6, 3, 0) units/s at every frame.
+  const auto moving = trajectory(12, [](double t) { return Vector3d(0.1 * t, 0.05 * t, 0); });
+  const Eigen::VectorXd f = kinetic_features(moving, 1, kJoint0);
+  EXPECT_NEAR(f[0], 36.0, 1e-9);  // E_h = ‖(v_x, v_z)‖²
+  EXPECT_NEAR(f[1], 9.0, 1e-9);   // E_v = v_y²
+  EXPECT_NEAR(f[2], 0.0, 1e-9);   // no acceleration
+}
+
+TEST(KineticFeatures, UpAxisChoosesTheVerticalComponent) {
+  const auto moving = trajectory(12, [](double t) { return Vector3d(0.1 * t, 0.05 * t, 0); });
+  KineticFeatureOptions z_up;
+  z_up.up_axis = 2;
+  const Eigen::VectorXd f = kinetic_features(moving, 1, kJoint0, z_up);
+  EXPECT_NEAR(f[0], 45.0, 1e-9);
+  EXPECT_NEAR(f[1], 0.0, 1e-9);
+}
+
+TEST(KineticFeatures, EnergyExpenditureIsTheAccelerationMagnitude) {
+  // p = ½ a (tΔt)² has the exact second difference a Δt² at every window term.
+  const Vector3d a(3, -4, 0);
+  const auto falling = trajectory(20, [&](double t) { return Vector3d(0.5 * a * (t * kDt) * (t * kDt)); });
+  EXPECT_NEAR(kinetic_features(falling, 1, kJoint0)[2], 5.0, 1e-6);
+}
+
+TEST(KineticFeatures, WindowAveragesOnlyTheTermsInsideTheClip) {
+  // Three frames, steps of 1 then 3 units in x: frame 1 averages both steps ((1+3)/2 per frame),
+  // frame 2 too (its k = +1 and +2 terms fall outside), so E_h = (2/Δt)².
+  const std::vector<Vector3d> p = {{0, 0, 0}, {1, 0, 0}, {4, 0, 0}};
+  const Eigen::VectorXd f = kinetic_features(p, 1, kJoint0);
+  EXPECT_NEAR(f[0], 4.0 / (kDt * kDt), 1e-6);
+  // Only frame 1 has its three frames inside, at k = 0: (3 − 1)/Δt², and frame 2 reuses it via
+  // k = −1, so both frames see 2/Δt².
+  EXPECT_NEAR(f[2], 2.0 / (kDt * kDt), 1e-6);
+}
+
+TEST(KineticFeatures, CorrectedTermIsTranslationInvariant) {
+  const auto dance = trajectory(30, [](double t) { return Vector3d(std::sin(0.3 * t), std::cos(0.2 * t), 0.1 * t); });
+  auto shifted = dance;
+  for (auto& p : shifted) p += Vector3d(100, 0, -50);
+  EXPECT_LT((kinetic_features(dance, 1, kJoint0) - kinetic_features(shifted, 1, kJoint0)).norm(), 1e-6);
+}
+
+TEST(KineticFeatures, LegacyTermMeasuresDistanceFromTheOrigin) {
+  // DESIGN §6.4: for a still joint the bugged term is (p/Δt − p)/Δt = 59·60·p = 3540·p.
+  const auto still = trajectory(10, [](double) { return Vector3d(0, 2, 0); });
+  KineticFeatureOptions legacy;
+  legacy.legacy_energy_expenditure = true;
+  const Eigen::VectorXd f = kinetic_features(still, 1, kJoint0, legacy);
+  EXPECT_NEAR(f[2], 3540.0 * 2.0, 1e-6);
+  EXPECT_EQ(f[0], 0.0);
+  EXPECT_EQ(f[1], 0.0);
+}
+
+TEST(KineticFeatures, OrdersFeaturesByTheSelectedJoints) {
+  // Joint 0 still, joint 1 moving: selecting {1, 0} puts the moving joint's features first.
+  std::vector<Vector3d> p;
+  for (int t = 0; t < 8; ++t) {
+    p.emplace_back(0, 0, 0);
+    p.emplace_back(0.1 * t, 0, 0);
+  }
+  const Eigen::VectorXd f = kinetic_features(p, 2, std::vector<int>{1, 0});
+  ASSERT_EQ(f.size(), 6);
+  EXPECT_NEAR(f[0], 36.0, 1e-9);
+  EXPECT_EQ(f.tail(3), Eigen::Vector3d::Zero());
+}
+
+TEST(KineticFeatures, RejectsTooFewFramesAndBadOptions) {
+  const std::vector<Vector3d> two = {{0, 0, 0}, {1, 0, 0}};
+  EXPECT_THROW(kinetic_features(two, 1, kJoint0), Error);
+  const auto ten = trajectory(10, [](double t) { return Vector3d(t, 0, 0); });
+  KineticFeatureOptions bad;
+  bad.up_axis = 3;
+  EXPECT_THROW(kinetic_features(ten, 1, kJoint0, bad), Error);
+  EXPECT_THROW(kinetic_features(ten, 1, std::vector<int>{1}), Error);
+  EXPECT_THROW(kinetic_features(ten, 3, kJoint0), Error);
+}
+
+}  // namespace
+}  // namespace dancepro::eval

@@ -5,4 +5,13 @@ target_sources(dancepro PRIVATE
   bvh_reader.cpp
   bvh_frames_reader.cpp
   bvh_writer.cpp
+  skeleton.cpp
+  motion.cpp
+  rotations.cpp
+  forward_kinematics.cpp
+  canonical.cpp
+  joint_map.cpp
 )
+# The joint map presets ship in the source tree (configs/skeletons/, joint_map.hpp).
+set_source_files_properties(joint_map.cpp TARGET_DIRECTORY dancepro PROPERTIES
+  COMPILE_DEFINITIONS DANCEPRO_SKELETON_PRESET_DIR="${PROJECT_SOURCE_DIR}/configs/skeletons")

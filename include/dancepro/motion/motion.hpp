@@ -1,10 +1,13 @@
 // The working form of a dance: a skeleton, one local rotation per joint per frame, and the root
 // translation track. Rotations are unit quaternions (Hamilton, w x y z); a joint's local rotation
 // maps child-space vectors into parent space, so FK is G_j = G_parent · R_j,
-// p_j = p_parent + G_parent · offset_j (DESIGN §5.1).
+// p_j = p_parent + G_parent · offset_j (DESIGN §5.1). The authors' amateur data holds non-unit
+// quaternions; a Motion may carry them too, and FK says how it treats them
+// (forward_kinematics.hpp, QuaternionMatrix).
 #pragma once
 
 #include <Eigen/Geometry>
+#include <span>
 #include <vector>
 
 #include "dancepro/motion/bvh.hpp"
@@ -23,16 +26,36 @@ struct Motion {
   std::vector<Eigen::Vector3d> root_positions;
 
   int joint_count() const { return skeleton.joint_count(); }
-  Eigen::Quaterniond& rotation(int t, int j) { return rotations[static_cast<std::size_t>(t) * joint_count() + j]; }
-  const Eigen::Quaterniond& rotation(int t, int j) const { return rotations[static_cast<std::size_t>(t) * joint_count() + j]; }
+  std::size_t index(int t, int j) const {
+    return static_cast<std::size_t>(t) * static_cast<std::size_t>(joint_count()) +
+           static_cast<std::size_t>(j);
+  }
+  Eigen::Quaterniond& rotation(int t, int j) { return rotations[index(t, j)]; }
+  const Eigen::Quaterniond& rotation(int t, int j) const { return rotations[index(t, j)]; }
+  // The joint_count() local rotations of frame t.
+  std::span<Eigen::Quaterniond> frame(int t) {
+    return {rotations.data() + index(t, 0), static_cast<std::size_t>(joint_count())};
+  }
+  std::span<const Eigen::Quaterniond> frame(int t) const {
+    return {rotations.data() + index(t, 0), static_cast<std::size_t>(joint_count())};
+  }
 };
 
 // Euler channels become quaternions in the file's channel order (intrinsic: the first channel is
-// the outermost factor, so for Z Y X the X rotation acts on a vector first).
+// the outermost factor, so for Z Y X the X rotation acts on a vector first). Any number of
+// rotation channels per joint is read (their product in file order). The root's position
+// channels give the root track (a missing axis takes the root offset). Position channels of
+// other joints are not part of a Motion: it models a rigid skeleton with the OFFSETs as bones.
+// Throws dancepro::Error for a file with several roots.
 Motion motion_from_bvh(const BvhFile& bvh);
 
-// Writes `motion` back into `layout`'s hierarchy and channel orders (same skeleton), as Euler
-// angles in degrees. Position channels of non-root joints keep the layout's rest offsets.
+// Writes `motion` back into `layout`'s hierarchy and channel orders (same joint names in the same
+// order, else dancepro::Error), as Euler angles in degrees, frame time 1 / motion.fps. Each
+// frame's angles are the triple nearest to the previous frame's (rotations.hpp, nearest_euler),
+// so the channel curves have no ±180° jumps. A joint with fewer than three rotation channels
+// gets the angles of the complete order that starts with its channels, the missing ones dropped
+// (exact for rotations about those axes only). Position channels of non-root joints keep the
+// layout's rest offsets.
 BvhFile bvh_from_motion(const Motion& motion, const BvhFile& layout);
 
 }  // namespace dancepro::motion

@@ -1,5 +1,6 @@
 // A skeleton as plain arrays: joint names, parents (every parent precedes its children) and rest
-// offsets from the parent, in file units. Built from a BvhFile's hierarchy.
+// offsets from the parent, in file units. Built from a BvhFile's hierarchy: its joints in file
+// order, one root (joint 0); End Sites are not joints.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,6 +22,7 @@ struct Skeleton {
   int find(std::string_view name) const;
 };
 
+// Throws dancepro::Error if the file has no joint or several roots (a Motion has one root track).
 Skeleton skeleton_from_bvh(const BvhFile& bvh);
 
 }  // namespace dancepro::motion

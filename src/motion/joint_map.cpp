@@ -1,0 +1,215 @@
+#include "dancepro/motion/joint_map.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "dancepro/io/error.hpp"
+#include "dancepro/motion/skeleton.hpp"
+
+#ifndef DANCEPRO_SKELETON_PRESET_DIR
+#error "DANCEPRO_SKELETON_PRESET_DIR must name configs/skeletons (src/motion/CMakeLists.txt)"
+#endif
+
+namespace dancepro::motion {
+namespace {
+
+long line_of(const YAML::Node& node) { return node.Mark().line + 1; }
+
+std::vector<std::string> names_of(const YAML::Node& value, const std::string& source,
+                                  std::string_view role) {
+  std::vector<std::string> names;
+  if (value.IsScalar()) {
+    names.push_back(value.as<std::string>());
+  } else if (value.IsSequence()) {
+    for (const YAML::Node& item : value) {
+      if (!item.IsScalar()) {
+        throw Error(source, line_of(item), "role '" + std::string(role) + "': expected a joint name");
+      }
+      names.push_back(item.as<std::string>());
+    }
+  }
+  if (names.empty() || std::any_of(names.begin(), names.end(), [](auto& n) { return n.empty(); })) {
+    throw Error(source, line_of(value),
+                "role '" + std::string(role) + "': expected a joint name or a list of them");
+  }
+  return names;
+}
+
+void read_joints(const YAML::Node& joints, JointMap& map) {
+  if (!joints.IsMap()) throw Error(map.source, line_of(joints), "'joints' must be a map of roles");
+  std::array<bool, kCanonicalJointCount> seen{};
+  for (const auto& entry : joints) {
+    const auto role = entry.first.as<std::string>();
+    const int c = canonical_role_index(role);
+    if (c < 0) throw Error(map.source, line_of(entry.first), "unknown canonical role '" + role + "'");
+    if (seen[c]) throw Error(map.source, line_of(entry.first), "role '" + role + "' given twice");
+    seen[c] = true;
+    map.candidates[c] = names_of(entry.second, map.source, role);
+  }
+  for (int c = 0; c < kCanonicalJointCount; ++c) {
+    if (!seen[c]) {
+      throw Error(map.source, line_of(joints),
+                  "'joints' lacks canonical role '" + std::string(kCanonicalRoles[c]) + "'");
+    }
+  }
+}
+
+std::string_view without_namespace(std::string_view name) {
+  const auto colon = name.rfind(':');
+  return colon == std::string_view::npos ? name : name.substr(colon + 1);
+}
+
+int find_joint(const JointMap& map, const Skeleton& skeleton, int role) {
+  for (const std::string& wanted : map.candidates[role]) {
+    for (int j = 0; j < skeleton.joint_count(); ++j) {
+      const std::string_view name = skeleton.names[j];
+      if ((map.ignore_namespace ? without_namespace(name) : name) == wanted) return j;
+    }
+  }
+  return -1;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? " or " : "") + names[i];
+  return out;
+}
+
+}  // namespace
+
+JointMap parse_joint_map(std::string_view yaml_text, const std::string& source) {
+  JointMap map;
+  map.source = source;
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml_text));
+  } catch (const YAML::ParserException& e) {
+    throw Error(source, e.mark.line + 1, e.msg);
+  }
+  if (!root.IsMap()) throw Error(source, "a joint map must be a YAML map with 'joints'");
+  try {
+    bool have_joints = false;
+    for (const auto& entry : root) {
+      const auto key = entry.first.as<std::string>();
+      if (key == "name") {
+        map.name = entry.second.as<std::string>();
+      } else if (key == "ignore_namespace") {
+        map.ignore_namespace = entry.second.as<bool>();
+      } else if (key == "joints") {
+        read_joints(entry.second, map);
+        have_joints = true;
+      } else {
+        throw Error(source, line_of(entry.first), "unknown key '" + key + "'");
+      }
+    }
+    if (!have_joints) throw Error(source, "a joint map needs 'joints'");
+  } catch (const YAML::BadConversion& e) {
+    throw Error(source, e.mark.line + 1, e.msg);
+  }
+  return map;
+}
+
+JointMap read_joint_map(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path.string(), "cannot open the joint map");
+  std::ostringstream text;
+  text << in.rdbuf();
+  JointMap map = parse_joint_map(text.str(), path.string());
+  if (map.name.empty()) map.name = path.stem().string();
+  return map;
+}
+
+std::filesystem::path joint_map_preset_dir() { return DANCEPRO_SKELETON_PRESET_DIR; }
+
+std::vector<std::string> joint_map_presets() {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(joint_map_preset_dir(), ec)) {
+    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+JointMap load_joint_map(std::string_view preset_or_path) {
+  const std::filesystem::path given(preset_or_path);
+  if (given.has_extension() || given.has_parent_path()) return read_joint_map(given);
+  const auto preset = joint_map_preset_dir() / (std::string(preset_or_path) + ".yaml");
+  if (!std::filesystem::exists(preset)) {
+    std::string known;
+    for (const auto& name : joint_map_presets()) known += (known.empty() ? "" : ", ") + name;
+    throw Error("no joint map preset '" + std::string(preset_or_path) + "' in " +
+                joint_map_preset_dir().string() + " (presets: " + known + ")");
+  }
+  return read_joint_map(preset);
+}
+
+std::vector<int> JointMapMatch::missing() const {
+  std::vector<int> roles;
+  for (int c = 0; c < kCanonicalJointCount; ++c) {
+    if (joints[c] < 0) roles.push_back(c);
+  }
+  return roles;
+}
+
+bool JointMapMatch::complete() const { return missing().empty() && misplaced.empty(); }
+
+JointMapMatch match_joint_map(const JointMap& map, const Skeleton& skeleton) {
+  JointMapMatch match;
+  for (int c = 0; c < kCanonicalJointCount; ++c) match.joints[c] = find_joint(map, skeleton, c);
+  // role_of[j]: the role that joint j plays, or −1.
+  std::vector<int> role_of(static_cast<std::size_t>(skeleton.joint_count()), -1);
+  for (int c = 0; c < kCanonicalJointCount; ++c) {
+    const int j = match.joints[c];
+    if (j < 0) continue;
+    if (role_of[j] >= 0) {
+      match.misplaced.push_back(c);  // one joint cannot play two roles
+    } else {
+      role_of[j] = c;
+    }
+  }
+  for (int c = 1; c < kCanonicalJointCount; ++c) {
+    const int j = match.joints[c];
+    const int parent_joint = match.joints[kCanonicalParents[c]];
+    if (j < 0 || parent_joint < 0 || role_of[j] != c) continue;
+    int up = skeleton.parents[j];
+    while (up >= 0 && role_of[up] < 0) up = skeleton.parents[up];
+    if (up != parent_joint) match.misplaced.push_back(c);
+  }
+  std::sort(match.misplaced.begin(), match.misplaced.end());
+  match.misplaced.erase(std::unique(match.misplaced.begin(), match.misplaced.end()),
+                        match.misplaced.end());
+  return match;
+}
+
+CanonicalJoints resolve_canonical_joints(const JointMap& map, const Skeleton& skeleton,
+                                         const std::string& skeleton_source) {
+  const JointMapMatch match = match_joint_map(map, skeleton);
+  for (const int c : match.missing()) {
+    throw Error(skeleton_source, "no joint for canonical role '" + std::string(kCanonicalRoles[c]) +
+                                     "' (joint map " + map.source + " looks for " +
+                                     joined(map.candidates[c]) + ")");
+  }
+  for (const int c : match.misplaced) {
+    const int p = kCanonicalParents[c];
+    throw Error(skeleton_source,
+                "canonical role '" + std::string(kCanonicalRoles[c]) + "' (joint " +
+                    skeleton.names[match.joints[c]] + ") must descend from role '" +
+                    std::string(kCanonicalRoles[p]) + "' (joint " + skeleton.names[match.joints[p]] +
+                    ") with no other mapped joint between them (joint map " + map.source + ")");
+  }
+  return match.joints;
+}
+
+std::optional<JointMap> detect_joint_map(const Skeleton& skeleton) {
+  for (const std::string& name : joint_map_presets()) {
+    JointMap map = load_joint_map(name);
+    if (match_joint_map(map, skeleton).complete()) return map;
+  }
+  return std::nullopt;
+}
+
+}  // namespace dancepro::motion

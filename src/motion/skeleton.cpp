@@ -1,0 +1,35 @@
+#include "dancepro/motion/skeleton.hpp"
+
+#include <algorithm>
+
+#include "dancepro/io/error.hpp"
+#include "dancepro/motion/bvh.hpp"
+
+namespace dancepro::motion {
+
+int Skeleton::find(std::string_view name) const {
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
+Skeleton skeleton_from_bvh(const BvhFile& bvh) {
+  if (bvh.joints.empty()) throw Error("the BVH hierarchy has no joint");
+  const auto roots = std::count_if(bvh.joints.begin(), bvh.joints.end(),
+                                   [](const BvhJoint& joint) { return joint.parent < 0; });
+  if (roots != 1) {
+    throw Error("the BVH hierarchy has " + std::to_string(roots) +
+                " roots; a motion needs exactly one (one root track)");
+  }
+  Skeleton skeleton;
+  skeleton.names.reserve(bvh.joints.size());
+  skeleton.parents.reserve(bvh.joints.size());
+  skeleton.offsets.reserve(bvh.joints.size());
+  for (const BvhJoint& joint : bvh.joints) {
+    skeleton.names.push_back(joint.name);
+    skeleton.parents.push_back(joint.parent);
+    skeleton.offsets.push_back(joint.offset);
+  }
+  return skeleton;
+}
+
+}  // namespace dancepro::motion

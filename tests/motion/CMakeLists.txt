@@ -3,7 +3,9 @@ dancepro_test_suite(motion SOURCES
   bvh_file_test.cpp
   bvh_reader_test.cpp
   bvh_writer_test.cpp
+  inspect_tool_test.cpp
 )
+add_dependencies(test_motion inspect)  # inspect_tool_test.cpp runs it
 
 # The full-set round trip (1,020 dances, ~5 s on 2 cores) needs build/data/aistpp-full: label
 # `long`, which the ci and release test presets exclude. Run it with

@@ -1,0 +1,86 @@
+// The `inspect` tool (tools/inspect.cpp), run as a user runs it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "bvh_comparison.hpp"
+#include "dancepro/motion/bvh.hpp"
+#include "support/test_paths.hpp"
+
+namespace dancepro::motion {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kDance = test::shared_dir() / "data/aistpp/bvh/gBR_sBM_cAll_d04_mBR0_ch01.bvh";
+
+// Runs inspect with `arguments`, each quoted for the shell.
+std::string inspect(const std::vector<std::string>& arguments, int* status = nullptr) {
+  std::string command = test::tool_path("inspect").string();
+  for (const std::string& argument : arguments) {
+    command += " '";
+    command += argument;
+    command += '\'';
+  }
+  std::string output;
+  const int code = test::run_command(command, &output);
+  if (status) *status = code;
+  return output;
+}
+
+TEST(InspectTool, SummarisesAnAistppDance) {
+  int status = -1;
+  const std::string output = inspect({kDance.string()}, &status);
+  EXPECT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("joints: 27 (1 root, 5 End Sites)"), std::string::npos) << output;
+  EXPECT_NE(output.find("channels: 84 per frame"), std::string::npos) << output;
+  EXPECT_NE(output.find("frames: 720 at 59.999 fps (Frame Time 0.016667 s), duration 12.000 s"),
+            std::string::npos)
+      << output;
+  EXPECT_NE(output.find("Hips                         Xposition Yposition Zposition Zrotation"),
+            std::string::npos)
+      << output;
+}
+
+TEST(InspectTool, PrintsJson) {
+  const auto summary = nlohmann::json::parse(inspect({"--json", kDance.string()}));
+  EXPECT_EQ(summary["joints"].size(), 27u);
+  EXPECT_EQ(summary["joints"][5]["name"], "LeftToeBase");
+  EXPECT_EQ(summary["joints"][5]["parent"], 4);
+  EXPECT_EQ(summary["joints"][5]["channels"][0], "Zrotation");
+  EXPECT_TRUE(summary["joints"][5]["end_site"].is_array());
+  EXPECT_TRUE(summary["joints"][4]["end_site"].is_null());
+  EXPECT_EQ(summary["frames"], 720);
+  EXPECT_EQ(summary["channels"], 84);
+  EXPECT_EQ(summary["frame_time"], 0.016667);
+}
+
+TEST(InspectTool, RewritesTheFile) {
+  const fs::path out = test::output_dir("rewrite") / "dance.bvh";
+  int status = -1;
+  const std::string output =
+      inspect({kDance.string(), "--rewrite", out.string(), "--decimals", "4"}, &status);
+  ASSERT_EQ(status, 0) << output;
+  const BvhFile original = read_bvh(kDance);
+  const BvhFile rewritten = read_bvh(out);
+  EXPECT_TRUE(test::same_hierarchy(original, rewritten));
+  EXPECT_LE(test::max_value_difference(original, rewritten), 0.5e-4 + 1e-12);
+  EXPECT_GT(test::max_value_difference(original, rewritten), 0.0);  // 4 decimals, not 6
+}
+
+TEST(InspectTool, ReportsMalformedInputAndExitsWith2) {
+  const fs::path bad = test::output_dir("bad") / "bad.bvh";
+  std::ofstream(bad) << "HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 0\n";
+  int status = -1;
+  const std::string output = inspect({bad.string()}, &status);
+  EXPECT_EQ(status, 2);
+  EXPECT_EQ(output.rfind("error: " + bad.string() + ":4: the text ends inside OFFSET of joint 'Hips'", 0), 0u)
+      << output;
+}
+
+}  // namespace
+}  // namespace dancepro::motion

@@ -84,8 +84,8 @@ int main(int argc, char** argv) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double megabytes = static_cast<double>(bytes.load()) / 1e6;
-  std::printf("%zu files, %.1f MB, %lld frames, %d threads: %.3f s, %.0f MB/s\n", paths.size(),
-              megabytes, static_cast<long long>(frames.load()), threads, seconds,
-              megabytes / seconds);
+  std::printf("%zu files, %.1f MB, %lld frames, %d thread%s: %.3f s, %.0f MB/s\n", paths.size(),
+              megabytes, static_cast<long long>(frames.load()), threads, threads == 1 ? "" : "s",
+              seconds, megabytes / seconds);
   return failed ? 1 : 0;
 }

@@ -194,6 +194,31 @@ TEST(BvhWriter, WritesTheLineLayoutBlenderReads) {
   EXPECT_NE(std::find(lines.begin(), lines.end(), "Frames: 3"), lines.end());
 }
 
+// Blender's own importer (DESIGN §4.1) reads what the writer wrote: the bones and the frame count.
+// Skipped where Debian's `blender` is not installed (it is no build dependency).
+void expect_blender_imports(const BvhFile& bvh, const std::string& name) {
+  if (test::run_command("command -v blender") != 0) GTEST_SKIP() << "blender is not installed";
+  const fs::path file = test::output_dir("blender") / (name + ".bvh");
+  write_bvh(file, bvh);
+  const fs::path script = fs::path(__FILE__).parent_path() / "blender_import_bvh.py";
+  std::string command = "blender -b --factory-startup --python-exit-code 3 --python '" + script.string() +
+                        "' -- '" + file.string() + "' " + std::to_string(bvh.frame_count);
+  for (const BvhJoint& joint : bvh.joints) {
+    command += ' ';
+    command += joint.name;
+  }
+  std::string output;
+  EXPECT_EQ(test::run_command(command, &output), 0) << output;
+}
+
+TEST(BvhWriter, WritesAnAistppDanceThatBlenderImports) {
+  expect_blender_imports(read_bvh(shared_files().front()), "aistpp");
+}
+
+TEST(BvhWriter, WritesEveryLayoutSoThatBlenderImportsIt) {
+  expect_blender_imports(every_layout(), "every_layout");
+}
+
 // --- what the writer refuses ------------------------------------------------------------------
 
 TEST(BvhWriter, RejectsJointsOutOfDepthFirstOrder) {

@@ -2,21 +2,33 @@
 // and optionally the file written back by dancepro's writer (a check that it round-trips, or a
 // clean-up of a file another exporter wrote).
 //
-//   inspect FILE.bvh [--json] [--rewrite OUT.bvh [--decimals N]]
+//   inspect FILE.bvh [--json] [--skeleton PRESET|MAP.yaml|auto] [--rewrite OUT.bvh [--decimals N]]
+//
+// --skeleton shows which joint plays each of the 21 canonical roles under a joint map
+// (joint_map.hpp; presets in configs/skeletons/), and which roles are missing or misplaced;
+// `auto` names the first preset that matches completely.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "dancepro/io/error.hpp"
 #include "dancepro/io/tool.hpp"
 #include "dancepro/motion/bvh.hpp"
+#include "dancepro/motion/joint_map.hpp"
+#include "dancepro/motion/skeleton.hpp"
 
 namespace {
 
 using dancepro::motion::BvhFile;
 using dancepro::motion::BvhJoint;
+using dancepro::motion::JointMap;
+using dancepro::motion::JointMapMatch;
+using dancepro::motion::kCanonicalRoles;
 
 std::string channel_list(const BvhJoint& joint) {
   std::string text;
@@ -55,6 +67,58 @@ nlohmann::json summary_json(const std::string& path, const BvhFile& bvh) {
           {"duration", bvh.duration()}};
 }
 
+// The map named by --skeleton: a preset, a YAML file, or `auto` (the first complete preset).
+JointMap skeleton_map(const std::string& which, const dancepro::motion::Skeleton& skeleton,
+                      const std::string& path) {
+  if (which != "auto") return dancepro::motion::load_joint_map(which);
+  if (auto detected = dancepro::motion::detect_joint_map(skeleton)) return *detected;
+  throw dancepro::Error(path, "no skeleton preset matches every canonical role (--skeleton auto)");
+}
+
+std::string role_state(const JointMapMatch& match, int role) {
+  for (const int r : match.misplaced)
+    if (r == role) return "misplaced";
+  return match.joints[static_cast<std::size_t>(role)] < 0 ? "missing" : "found";
+}
+
+nlohmann::json skeleton_json(const JointMap& map, const JointMapMatch& match,
+                             const dancepro::motion::Skeleton& skeleton) {
+  nlohmann::json roles = nlohmann::json::array();
+  for (int r = 0; r < dancepro::motion::kCanonicalJointCount; ++r) {
+    const int joint = match.joints[static_cast<std::size_t>(r)];
+    roles.push_back({{"role", kCanonicalRoles[static_cast<std::size_t>(r)]},
+                     {"joint", joint < 0 ? nlohmann::json() : nlohmann::json(skeleton.names[static_cast<std::size_t>(joint)])},
+                     {"state", role_state(match, r)}});
+  }
+  return {{"map", map.name}, {"map_file", map.source}, {"complete", match.complete()}, {"roles", roles}};
+}
+
+void print_skeleton(const JointMap& map, const JointMapMatch& match,
+                    const dancepro::motion::Skeleton& skeleton) {
+  std::printf("skeleton map %s (%s): %s, %zu of %d roles missing, %zu misplaced\n", map.name.c_str(),
+              map.source.c_str(), match.complete() ? "complete" : "incomplete", match.missing().size(),
+              dancepro::motion::kCanonicalJointCount, match.misplaced.size());
+  for (int r = 0; r < dancepro::motion::kCanonicalJointCount; ++r) {
+    const int joint = match.joints[static_cast<std::size_t>(r)];
+    const std::string role(kCanonicalRoles[static_cast<std::size_t>(r)]);
+    const std::string state = role_state(match, r);
+    const char* name = joint < 0 ? "-" : skeleton.names[static_cast<std::size_t>(joint)].c_str();
+    if (state == "found")
+      std::printf("  %-18s %s\n", role.c_str(), name);
+    else
+      std::printf("  %-18s %s  (%s)\n", role.c_str(), name, state.c_str());
+  }
+}
+
+std::string preset_list() {
+  std::string names;
+  for (const auto& preset : dancepro::motion::joint_map_presets()) {
+    if (!names.empty()) names += ", ";
+    names += preset;
+  }
+  return names;
+}
+
 void print_summary(const std::string& path, const BvhFile& bvh) {
   int roots = 0;
   for (const BvhJoint& joint : bvh.joints) roots += joint.parent < 0 ? 1 : 0;
@@ -64,13 +128,20 @@ void print_summary(const std::string& path, const BvhFile& bvh) {
   std::printf("channels: %d per frame\n", bvh.channel_count());
   std::printf("frames: %lld at %.3f fps (Frame Time %g s), duration %.3f s\n",
               static_cast<long long>(bvh.frame_count), bvh.fps(), bvh.frame_time, bvh.duration());
-  std::vector<int> depth(bvh.joints.size(), 0);
+  // Names indented by depth, in a column as wide as the widest.
+  std::vector<std::string> names;
+  std::vector<std::size_t> depth(bvh.joints.size(), 0);
+  std::size_t width = 0;
   for (std::size_t j = 0; j < bvh.joints.size(); ++j) {
     const BvhJoint& joint = bvh.joints[j];
     if (joint.parent >= 0) depth[j] = depth[static_cast<std::size_t>(joint.parent)] + 1;
-    const std::string name = std::string(2 * static_cast<std::size_t>(depth[j]), ' ') + joint.name;
-    std::printf("%4zu  %-28s %s%s\n", j, name.c_str(), channel_list(joint).c_str(),
-                joint.end_site ? "  (End Site)" : "");
+    names.push_back(std::string(2 * depth[j], ' ') + joint.name);
+    width = std::max(width, names.back().size());
+  }
+  for (std::size_t j = 0; j < bvh.joints.size(); ++j) {
+    const BvhJoint& joint = bvh.joints[j];
+    std::printf("%4zu  %-*s  %s%s\n", j, static_cast<int>(width), names[j].c_str(),
+                channel_list(joint).c_str(), joint.end_site ? "  (End Site)" : "");
   }
 }
 
@@ -80,20 +151,36 @@ int main(int argc, char** argv) {
   CLI::App app{"Show what a BVH file holds: joints, channels, frames, rate, duration."};
   std::string input;
   bool json = false;
+  std::string skeleton_arg;
   std::string rewrite;
   int decimals = 6;
   app.add_option("FILE", input, "BVH file")->required()->check(CLI::ExistingFile);
   app.add_flag("--json", json, "print the summary as JSON");
+  app.add_option("--skeleton", skeleton_arg,
+                 "joint map to apply: a preset (" + preset_list() + "), a YAML map, or auto");
   app.add_option("--rewrite", rewrite, "write the file back with dancepro's writer (atomically)");
   app.add_option("--decimals", decimals, "digits after the point for --rewrite's MOTION values, or -1 "
                                          "for the shortest text that reads back exactly")
       ->check(CLI::Range(-1, 17));
   return dancepro::io::run_tool(app, argc, argv, [&] {
     const BvhFile bvh = dancepro::motion::read_bvh(input);
-    if (json)
-      std::printf("%s\n", summary_json(input, bvh).dump(2).c_str());
-    else
+    // The map is resolved before anything is printed, so that a bad --skeleton prints only the error.
+    std::optional<dancepro::motion::Skeleton> skeleton;
+    std::optional<JointMap> map;
+    std::optional<JointMapMatch> match;
+    if (!skeleton_arg.empty()) {
+      skeleton = dancepro::motion::skeleton_from_bvh(bvh);
+      map = skeleton_map(skeleton_arg, *skeleton, input);
+      match = dancepro::motion::match_joint_map(*map, *skeleton);
+    }
+    if (json) {
+      nlohmann::json summary = summary_json(input, bvh);
+      if (match) summary["skeleton"] = skeleton_json(*map, *match, *skeleton);
+      std::printf("%s\n", summary.dump(2).c_str());
+    } else {
       print_summary(input, bvh);
+      if (match) print_skeleton(*map, *match, *skeleton);
+    }
     if (!rewrite.empty()) dancepro::motion::write_bvh(rewrite, bvh, {.decimals = decimals});
     return 0;
   });

@@ -41,9 +41,47 @@ TEST(InspectTool, SummarisesAnAistppDance) {
   EXPECT_NE(output.find("frames: 720 at 59.999 fps (Frame Time 0.016667 s), duration 12.000 s"),
             std::string::npos)
       << output;
-  EXPECT_NE(output.find("Hips                         Xposition Yposition Zposition Zrotation"),
+  EXPECT_NE(output.find("\n   0  Hips "), std::string::npos) << output;
+  EXPECT_NE(output.find(" Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"), std::string::npos);
+  EXPECT_NE(output.find("\n  21                  LeftHandIndex1   Zrotation Yrotation Xrotation  (End Site)\n"),
             std::string::npos)
       << output;
+}
+
+TEST(InspectTool, ShowsWhichJointPlaysEachCanonicalRole) {
+  int status = -1;
+  const std::string output = inspect({kDance.string(), "--skeleton", "aistpp"}, &status);
+  EXPECT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("skeleton map aistpp ("), std::string::npos) << output;
+  EXPECT_NE(output.find("): complete, 0 of 21 roles missing, 0 misplaced\n"), std::string::npos) << output;
+  EXPECT_NE(output.find("\n  neck               Neck1\n"), std::string::npos) << output;
+}
+
+TEST(InspectTool, ReportsMissingRoles) {
+  const fs::path small = test::output_dir("small") / "two_joints.bvh";
+  std::ofstream(small) << "HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 3 Zrotation Yrotation Xrotation\n"
+                          "\tJOINT Spine\n\t{\n\t\tOFFSET 0 1 0\n\t\tCHANNELS 0\n\t}\n}\n"
+                          "MOTION\nFrames: 1\nFrame Time: 0.04\n1 2 3\n";
+  int status = -1;
+  const std::string output = inspect({small.string(), "--skeleton", "aistpp"}, &status);
+  EXPECT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("incomplete, 19 of 21 roles missing"), std::string::npos) << output;
+  EXPECT_NE(output.find("\n  head               -  (missing)\n"), std::string::npos) << output;
+}
+
+TEST(InspectTool, DetectsTheSkeletonPresetInJson) {
+  const auto summary = nlohmann::json::parse(inspect({kDance.string(), "--json", "--skeleton", "auto"}));
+  EXPECT_EQ(summary["skeleton"]["map"], "aistpp");
+  EXPECT_EQ(summary["skeleton"]["complete"], true);
+  EXPECT_EQ(summary["skeleton"]["roles"][11]["role"], "neck");
+  EXPECT_EQ(summary["skeleton"]["roles"][11]["joint"], "Neck1");
+}
+
+TEST(InspectTool, RejectsAnUnknownSkeletonPresetWithExitCode2) {
+  int status = -1;
+  const std::string output = inspect({kDance.string(), "--skeleton", "no_such_preset"}, &status);
+  EXPECT_EQ(status, 2);
+  EXPECT_EQ(output.rfind("error: ", 0), 0u) << output;  // and nothing else before it
 }
 
 TEST(InspectTool, PrintsJson) {

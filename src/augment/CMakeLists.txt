@@ -1,3 +1,15 @@
-# Sources of the augment module (headers in include/dancepro/augment/).
+# Sources of the augment module (headers in include/dancepro/augment/): key-pose augmentation,
+# DESIGN §5.3, one step per file, and the batch job behind the `augment` tool.
 target_sources(dancepro PRIVATE
+  config.cpp
+  random_stream.cpp
+  motion_beats.cpp
+  key_frames.cpp
+  spatial_disturbance.cpp
+  temporal_disturbance.cpp
+  ground_truth.cpp
+  augment_dance.cpp
+  dance_inputs.cpp
+  manifest.cpp
+  augment_job.cpp
 )

@@ -1,0 +1,144 @@
+#include "dancepro/augment/augment_job.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "dancepro/augment/augment_dance.hpp"
+#include "dancepro/augment/random_stream.hpp"
+#include "dancepro/io/atomic_file.hpp"
+#include "dancepro/io/error.hpp"
+#include "dancepro/io/npy.hpp"
+#include "dancepro/io/progress.hpp"
+#include "dancepro/io/tool.hpp"
+#include "dancepro/motion/bvh.hpp"
+
+namespace dancepro::augment {
+namespace {
+
+namespace fs = std::filesystem;
+
+// What one dance gave: its copies, or why (some of) it was skipped.
+struct DanceOutcome {
+  std::vector<ManifestItem> items;
+  std::vector<SkippedInput> skipped;
+};
+
+ManifestItem describe(const DanceInput& input, int copy, std::uint64_t seed,
+                      const motion::Motion& professional, const DanceAnalysis& analysis,
+                      AmateurDance&& amateur) {
+  ManifestItem item;
+  item.input = input;
+  item.copy = copy;
+  item.seed = seed;
+  item.frames = professional.frames;
+  item.fps = professional.fps;
+  item.joint_names = professional.skeleton.names;
+  item.classes = analysis.classes;
+  item.beats = std::move(amateur.beats);
+  item.keys = std::move(amateur.keys);
+  item.key_weights = std::move(amateur.key_weights);
+  item.shifts = std::move(amateur.shifts);
+  item.shift_draws = amateur.shift_draws;
+  item.hemisphere_flips = amateur.hemisphere_flips;
+  item.gt_last_floored = amateur.gt_last_floored;
+  return item;
+}
+
+// Reads, analyses and augments one dance; writes its copies. Errors about the input become
+// skipped entries; errors about the output propagate.
+DanceOutcome augment_one(const DanceInput& input, const AugmentJob& job, int ik_threads) {
+  DanceOutcome outcome;
+  motion::BvhFile layout;
+  motion::Motion professional;
+  DanceAnalysis analysis;
+  try {
+    layout = motion::read_bvh(input.bvh);
+    professional = motion::motion_from_bvh(layout);
+    analysis = analyse_dance(professional, job.config);
+  } catch (const Error& e) {
+    outcome.skipped.push_back({input.name, e.what()});
+    return outcome;
+  }
+  const RngStream rng = rng_stream_of(job.config);
+  const motion::BvhWriteOptions bvh_options{.decimals = job.config.bvh_decimals};
+  for (int k = 1; k <= job.copies; ++k) {
+    const std::uint64_t seed = copy_seed(rng, job.seed, input.name, input.split_index, k);
+    auto stream = make_stream(rng, seed);
+    std::optional<AmateurDance> amateur;
+    try {
+      amateur = augment_dance(professional, analysis, job.config, stream, ik_threads);
+    } catch (const Error& e) {
+      outcome.skipped.push_back({amateur_stem(input.name, k), e.what()});
+      continue;
+    }
+    const fs::path stem = job.out_dir / amateur_stem(input.name, k);
+    const std::int64_t shape[] = {static_cast<std::int64_t>(amateur->gt_index.size())};
+    io::write_npy<double>(fs::path(stem.string() + ".gt_index.npy"), amateur->gt_index, shape);
+    motion::write_bvh(fs::path(stem.string() + ".bvh"),
+                      motion::bvh_from_motion(amateur->motion, layout), bvh_options);
+    outcome.items.push_back(
+        describe(input, k, seed, professional, analysis, std::move(*amateur)));
+  }
+  return outcome;
+}
+
+}  // namespace
+
+AugmentReport run_augment_job(const AugmentJob& job) {
+  validate(job.config);
+  if (job.copies < 1) throw Error("copies must be >= 1");
+  std::error_code ec;
+  fs::create_directories(job.out_dir, ec);
+  if (ec) throw Error(job.out_dir.string(), "cannot create the output folder: " + ec.message());
+
+  const auto& dances = job.inputs.dances;
+  const int workers =
+      std::max(1, std::min<int>(io::resolve_threads(job.threads), static_cast<int>(dances.size())));
+  // Dances run in parallel; a dance's IK gets the threads that dances leave idle.
+  const int ik_threads = std::max(1, io::resolve_threads(job.threads) / workers);
+
+  std::vector<DanceOutcome> outcomes(dances.size());
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr failure;
+  std::mutex mutex;  // guards `failure` and `progress`
+  std::optional<io::Progress> progress;
+  if (job.show_progress) progress.emplace("augment", static_cast<std::int64_t>(dances.size()), "dances");
+
+  const auto work = [&] {
+    for (std::size_t i; !failed && (i = next++) < dances.size();) {
+      try {
+        outcomes[i] = augment_one(dances[i], job, ik_threads);
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        if (!failure) failure = std::current_exception();
+        failed = true;
+      }
+      std::lock_guard lock(mutex);
+      if (progress) progress->advance();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (progress) progress->finish();
+  if (failure) std::rethrow_exception(failure);
+
+  AugmentReport report;
+  report.skipped = job.inputs.skipped;
+  for (auto& outcome : outcomes) {
+    std::move(outcome.items.begin(), outcome.items.end(), std::back_inserter(report.items));
+    std::move(outcome.skipped.begin(), outcome.skipped.end(), std::back_inserter(report.skipped));
+  }
+  const ManifestContext context{job.out_dir, job.seed, job.copies, job.config};
+  io::write_file_atomically(job.out_dir / "manifest.json",
+                            format_manifest(context, report.items, report.skipped));
+  return report;
+}
+
+}  // namespace dancepro::augment

@@ -25,7 +25,7 @@ using detail::in_quotes;
 // A joint whose '{' has been read but not its '}'.
 struct OpenJoint {
   int index;
-  long line;  // of its ROOT/JOINT keyword, for "opened at line L"
+  long line;  // of its name, for "opened at line L"
   bool has_offset = false;
   bool has_channels = false;
   bool has_children = false;  // a child JOINT or the End Site has been read

@@ -2,6 +2,7 @@
 dancepro_test_suite(motion SOURCES
   bvh_file_test.cpp
   bvh_reader_test.cpp
+  bvh_reader_errors_test.cpp
   bvh_writer_test.cpp
   inspect_tool_test.cpp
 )

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -10,6 +9,7 @@
 #include <vector>
 
 #include "bvh_comparison.hpp"
+#include "bvh_samples.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/motion/bvh.hpp"
 #include "support/test_paths.hpp"
@@ -18,13 +18,7 @@ namespace dancepro::motion {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::read_text;
 
 std::vector<fs::path> bvh_files_in(const fs::path& dir) {
   std::vector<fs::path> paths;
@@ -95,15 +89,20 @@ BvhFile every_layout() {
 
 // --- round trips on the real files --------------------------------------------------------
 
-TEST(BvhWriter, RoundTripsEveryValAndTestFileExactly) {
-  const auto paths = shared_files();
-  ASSERT_EQ(paths.size(), 40u);
+// read → write (default 6 decimals) → read keeps the hierarchy, and the values within `tolerance`.
+void expect_round_trips(const std::vector<fs::path>& paths, double tolerance) {
   for (const fs::path& path : paths) {
     const BvhFile bvh = read_bvh(path);
     const BvhFile back = parse_bvh(format_bvh(bvh));
     EXPECT_TRUE(test::same_hierarchy(bvh, back)) << path;
-    EXPECT_EQ(test::max_value_difference(bvh, back), 0.0) << path;  // 6 decimals in, 6 out
+    EXPECT_LE(test::max_value_difference(bvh, back), tolerance) << path;
   }
+}
+
+TEST(BvhWriter, RoundTripsEveryValAndTestFileExactly) {
+  const auto paths = shared_files();
+  ASSERT_EQ(paths.size(), 40u);
+  expect_round_trips(paths, 0.0);  // 6 decimals in, 6 out
 }
 
 TEST(BvhWriter, ReproducesTheAistppTextLineForLine) {
@@ -116,12 +115,7 @@ TEST(BvhWriter, ReproducesTheAistppTextLineForLine) {
 TEST(BvhWriter, RoundTripsEveryAmateurFileWithinAMicro) {
   const auto paths = amateur_files();
   ASSERT_EQ(paths.size(), 80u);
-  for (const fs::path& path : paths) {
-    const BvhFile bvh = read_bvh(path);
-    const BvhFile back = parse_bvh(format_bvh(bvh));
-    EXPECT_TRUE(test::same_hierarchy(bvh, back)) << path;
-    EXPECT_LE(test::max_value_difference(bvh, back), 1e-6) << path;
-  }
+  expect_round_trips(paths, 1e-6);
 }
 
 TEST(BvhWriter, ReproducesTheAmateurTextWithFourDecimals) {

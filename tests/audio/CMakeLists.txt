@@ -1,3 +1,26 @@
-# Tests of the audio module, one file per source file of src/audio/.
+# Tests of the audio module, one file per source file of src/audio/, plus the `features` tool.
+# golden_cases.* read ../shared/golden/audio; wav_files.* write small WAVs for the error cases.
 dancepro_test_suite(audio SOURCES
+  golden_cases.cpp
+  wav_files.cpp
+  decode_test.cpp
+  resample_test.cpp
+  real_fft_test.cpp
+  stft_test.cpp
+  mel_filterbank_test.cpp
+  mel_spectrogram_test.cpp
+  decibels_test.cpp
+  numpy_sum_test.cpp
+  clip_normalization_test.cpp
+  onset_test.cpp
+  tempo_test.cpp
+  beat_track_test.cpp
+  feature_preset_test.cpp
+  music_features_test.cpp
+  features_tool_test.cpp
 )
+if(TARGET test_audio)
+  # The shipped presets live in configs/audio/; the tool test runs build/bin/features.
+  target_compile_definitions(test_audio PRIVATE DANCEPRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_audio features)
+endif()

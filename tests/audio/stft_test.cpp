@@ -1,0 +1,111 @@
+#include "dancepro/audio/stft.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "dancepro/io/error.hpp"
+
+namespace dancepro::audio {
+namespace {
+
+TEST(StftFrameCount, IsOnePlusSamplesOverHopWhenCentred) {
+  const StftOptions exact{.n_fft = 2048, .hop = 735};
+  EXPECT_EQ(stft_frame_count(2381400, exact), 3241);  // mBR0: golden n_frames
+  EXPECT_EQ(stft_frame_count(882000, exact), 1201);
+  const StftOptions official{.n_fft = 1024, .hop = 736, .padding = Padding::Reflect};
+  EXPECT_EQ(stft_frame_count(2381400, official), 3236);
+  EXPECT_EQ(stft_frame_count(882000, official), 1199);
+}
+
+TEST(StftFrameCount, CountsWholeWindowsWhenNotCentred) {
+  const StftOptions o{.n_fft = 1024, .hop = 256, .center = false};
+  EXPECT_EQ(stft_frame_count(1023, o), 0);
+  EXPECT_EQ(stft_frame_count(1024, o), 1);
+  EXPECT_EQ(stft_frame_count(1024 + 255, o), 1);
+  EXPECT_EQ(stft_frame_count(1024 + 256, o), 2);
+}
+
+TEST(StftWindow, IsAPeriodicHannWindow) {
+  const std::vector<double> w = stft_window({.n_fft = 4, .hop = 1});
+  ASSERT_EQ(w.size(), 4u);
+  EXPECT_DOUBLE_EQ(w[0], 0.0);
+  EXPECT_DOUBLE_EQ(w[1], 0.5);
+  EXPECT_DOUBLE_EQ(w[2], 1.0);
+  EXPECT_DOUBLE_EQ(w[3], 0.5);
+  const std::vector<double> long_window = stft_window({.n_fft = 2048, .hop = 512});
+  for (int n = 0; n < 2048; ++n)
+    ASSERT_NEAR(long_window[n], 0.5 - 0.5 * std::cos(2 * std::numbers::pi * n / 2048), 1e-15);
+}
+
+TEST(StftWindow, ShorterWindowsAreCentredInTheFrame) {
+  const std::vector<double> w = stft_window({.n_fft = 8, .hop = 1, .win_length = 4});
+  const std::vector<double> expected = {0, 0, 0, 0.5, 1, 0.5, 0, 0};
+  ASSERT_EQ(w.size(), expected.size());
+  for (std::size_t i = 0; i < w.size(); ++i) EXPECT_NEAR(w[i], expected[i], 1e-16) << i;
+}
+
+TEST(StftPower, PutsABinCentredSineInItsBinWithHannGain) {
+  // A sine of amplitude A at bin k under a Hann window of N: |X[k]| = A·N/4 (window mean 1/2,
+  // half the energy at −k), the neighbours k ± 1 at half that, the rest ~0.
+  const int n_fft = 1024, bin = 40;
+  std::vector<float> y(8192);
+  for (std::size_t i = 0; i < y.size(); ++i)
+    y[i] = static_cast<float>(0.5 * std::sin(2 * std::numbers::pi * bin * static_cast<double>(i) / n_fft));
+  const Spectrogram p = stft_power(y, {.n_fft = n_fft, .hop = 512});
+  ASSERT_EQ(p.rows(), 513);
+  const int t = 5;  // a frame inside the signal
+  EXPECT_NEAR(p(bin, t), std::pow(0.5 * n_fft / 4, 2), 1e-3 * std::pow(0.5 * n_fft / 4, 2));
+  EXPECT_NEAR(p(bin + 1, t), std::pow(0.5 * n_fft / 8, 2), 1e-3 * std::pow(0.5 * n_fft / 8, 2));
+  EXPECT_LT(p(bin + 5, t), 1e-6 * p(bin, t));
+}
+
+TEST(StftPower, ReflectPaddingMirrorsTheSignalAboutItsEnds) {
+  // With n_fft 8, frame 0 is y[4], y[3], y[2], y[1] | y[0..3] under reflect padding and
+  // 0 0 0 0 | y[0..3] under zero padding; its DC bin is the windowed sum of that.
+  const std::vector<float> y = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+  const std::vector<double> w = stft_window({.n_fft = 8, .hop = 4});
+  const double frame_reflect[8] = {5, 4, 3, 2, 1, 2, 3, 4};
+  const double frame_zero[8] = {0, 0, 0, 0, 1, 2, 3, 4};
+  double dc_reflect = 0, dc_zero = 0;
+  for (int k = 0; k < 8; ++k) {
+    dc_reflect += w[k] * frame_reflect[k];
+    dc_zero += w[k] * frame_zero[k];
+  }
+  const Spectrogram reflect = stft_power(y, {.n_fft = 8, .hop = 4, .padding = Padding::Reflect});
+  const Spectrogram zero = stft_power(y, {.n_fft = 8, .hop = 4, .padding = Padding::Zero});
+  EXPECT_FLOAT_EQ(reflect(0, 0), static_cast<float>(dc_reflect * dc_reflect));
+  EXPECT_FLOAT_EQ(zero(0, 0), static_cast<float>(dc_zero * dc_zero));
+  // The last frame (t = 3, centred on y[12], past the end) mirrors y[11], y[10], …
+  const double last_reflect[8] = {9, 10, 11, 12, 11, 10, 9, 8};
+  double dc_last = 0;
+  for (int k = 0; k < 8; ++k) dc_last += w[k] * last_reflect[k];
+  EXPECT_FLOAT_EQ(reflect(0, 3), static_cast<float>(dc_last * dc_last));
+}
+
+TEST(StftPower, VisitsEveryFrameOnceInOrder) {
+  std::vector<float> y(5000, 0.25f);
+  std::int64_t expected = 0;
+  for_each_power_frame(y, {.n_fft = 512, .hop = 100}, [&](std::int64_t t, std::span<const float> power) {
+    EXPECT_EQ(t, expected++);
+    EXPECT_EQ(power.size(), 257u);
+  });
+  EXPECT_EQ(expected, 51);
+}
+
+TEST(StftPower, RejectsASignalShorterThanOneWindow) {
+  const std::vector<float> y(2047, 0.1f);
+  EXPECT_THROW(stft_power(y, {.n_fft = 2048, .hop = 735}), Error);
+  EXPECT_NO_THROW(stft_power(std::vector<float>(2048, 0.1f), {.n_fft = 2048, .hop = 735}));
+}
+
+TEST(StftPower, RejectsOptionsOutOfRange) {
+  const std::vector<float> y(4096, 0.1f);
+  EXPECT_THROW(stft_power(y, {.n_fft = 1024, .hop = 0}), Error);
+  EXPECT_THROW(stft_power(y, {.n_fft = 1, .hop = 1}), Error);
+  EXPECT_THROW(stft_power(y, {.n_fft = 1024, .hop = 256, .win_length = 2048}), Error);
+}
+
+}  // namespace
+}  // namespace dancepro::audio

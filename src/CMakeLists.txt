@@ -9,7 +9,13 @@ target_link_libraries(dancepro
 target_compile_definitions(dancepro PUBLIC
   DANCEPRO_VERSION="${PROJECT_VERSION}"
   $<$<BOOL:${DANCEPRO_WITH_SNDFILE}>:DANCEPRO_WITH_SNDFILE=1>
-  $<$<BOOL:${DANCEPRO_WITH_SOXR}>:DANCEPRO_WITH_SOXR=1>)
+  $<$<BOOL:${DANCEPRO_WITH_SOXR}>:DANCEPRO_WITH_SOXR=1>
+  $<$<BOOL:${DANCEPRO_WITH_CUDA}>:DANCEPRO_WITH_CUDA=1>)
+# The CUDA kernels (.cu files of the modules) are part of libdancepro when the build has CUDA;
+# callers pass device pointers through plain C++ headers.
+if(DANCEPRO_WITH_CUDA)
+  target_link_libraries(dancepro PUBLIC CUDA::cudart)
+endif()
 if(DANCEPRO_WITH_SNDFILE)
   target_link_libraries(dancepro PRIVATE PkgConfig::SNDFILE)
 endif()

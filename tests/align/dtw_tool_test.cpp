@@ -1,0 +1,69 @@
+// The `dtw` tool (tools/dtw.cpp), run as a user runs it.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "dancepro/io/npy.hpp"
+#include "golden_dtw.hpp"
+#include "support/test_paths.hpp"
+
+namespace dancepro::align {
+namespace {
+
+std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+
+TEST(DtwTool, WritesTheGoldenPathAndPrintsTheTotalCost) {
+  const nlohmann::json golden_case = test::golden_dtw_case("band_rand_50x70_librosa_rad0.1");
+  const auto out = dancepro::test::output_dir("dtw") / "path.npy";
+  std::string output;
+  const int status = dancepro::test::run_command(
+      quoted(dancepro::test::tool_path("dtw")) + " --band-rad 0.1 --cost " +
+          quoted(test::golden_dtw_dir() / golden_case["matrix"]["file"].get<std::string>()) +
+          " --out " + quoted(out),
+      &output);
+  ASSERT_EQ(status, 0) << output;
+  EXPECT_EQ(std::stod(output), golden_case["total_cost"].get<double>()) << output;
+  const io::NpyArray path = io::read_npy(out);
+  EXPECT_EQ(path.dtype, io::DType::Int64);
+  EXPECT_EQ(path.shape, (std::vector<std::int64_t>{golden_case["path_len"].get<std::int64_t>(), 2}));
+  const Path expected = test::golden_path(golden_case["path"]);
+  const std::vector<std::int64_t> values = path.to<std::int64_t>();
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    EXPECT_EQ(values[2 * k], expected[k].row) << k;
+    EXPECT_EQ(values[2 * k + 1], expected[k].col) << k;
+  }
+}
+
+TEST(DtwTool, AppliesASquareBand) {
+  const nlohmann::json golden_case = test::golden_dtw_case("band_int012_64x64_r4");
+  const auto out = dancepro::test::output_dir("dtw") / "path.npy";
+  std::string output;
+  ASSERT_EQ(dancepro::test::run_command(
+                quoted(dancepro::test::tool_path("dtw")) + " --band 4 --cost " +
+                    quoted(test::golden_dtw_dir() / golden_case["matrix"]["file"].get<std::string>()) +
+                    " --out " + quoted(out),
+                &output),
+            0)
+      << output;
+  EXPECT_EQ(output, "27\n");
+  EXPECT_EQ(io::read_npy(out).shape[0], golden_case["path_len"].get<std::int64_t>());
+}
+
+TEST(DtwTool, RejectsANon2DCostAndWritesNothing) {
+  const auto dir = dancepro::test::output_dir("dtw");
+  const double values[] = {1, 2, 3};
+  const std::int64_t shape[] = {3};
+  io::write_npy<double>(dir / "vector.npy", values, shape);
+  std::string output;
+  const int status = dancepro::test::run_command(
+      quoted(dancepro::test::tool_path("dtw")) + " --cost " + quoted(dir / "vector.npy") +
+          " --out " + quoted(dir / "path.npy"),
+      &output);
+  EXPECT_EQ(status, 2);
+  EXPECT_NE(output.find("error: "), std::string::npos) << output;
+  EXPECT_NE(output.find("2-D"), std::string::npos) << output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "path.npy"));
+}
+
+}  // namespace
+}  // namespace dancepro::align

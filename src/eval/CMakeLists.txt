@@ -8,4 +8,8 @@ target_sources(dancepro PRIVATE
   smpl_joint_map.cpp
   geometric_features.cpp
   beat_align.cpp
+  amateur_manifest.cpp
+  dance_set.cpp
+  untouched_input.cpp
+  untouched_input_report.cpp
 )

@@ -85,32 +85,58 @@ double frechet_distance(const Gaussian& a, const Gaussian& b) {
          2.0 * trace_sqrt_product(a.covariance, b.covariance);
 }
 
-double frechet_feature_distance(const Eigen::MatrixXd& generated, const Eigen::MatrixXd& reference,
-                                FeatureNormalisation normalisation) {
+namespace {
+
+// Per-dimension mean and population std (numpy's default ddof = 0, as the reference code's
+// normalize()) of the set that `normalisation` names.
+struct Statistics {
+  Eigen::RowVectorXd mean;
+  Eigen::RowVectorXd std_dev;
+};
+
+Statistics normalisation_statistics(const Eigen::MatrixXd& generated, const Eigen::MatrixXd& reference,
+                                    FeatureNormalisation normalisation) {
   if (generated.cols() != reference.cols())
     throw Error("Fréchet distance: " + std::to_string(generated.cols()) + "-dim features against " +
                 std::to_string(reference.cols()) + "-dim");
   check_finite(generated, "generated features");
   check_finite(reference, "reference features");
-  if (normalisation == FeatureNormalisation::None)
-    return frechet_distance(fit_gaussian(generated), fit_gaussian(reference));
-
   Eigen::MatrixXd basis = reference;
   if (normalisation == FeatureNormalisation::Union) {
     basis.resize(generated.rows() + reference.rows(), reference.cols());
     basis << generated, reference;
   }
   if (basis.rows() < 1) throw Error("Fréchet distance: empty feature set");
-  const Eigen::RowVectorXd mean = basis.colwise().mean();
-  const Eigen::MatrixXd centred = basis.rowwise() - mean;
-  // Population std (numpy's default ddof = 0), as the reference code's normalize().
-  const Eigen::RowVectorXd scale =
-      ((centred.array().square().colwise().sum() / static_cast<double>(basis.rows())).sqrt() + kStdEpsilon)
-          .matrix();
+  Statistics s;
+  s.mean = basis.colwise().mean();
+  s.std_dev = ((basis.rowwise() - s.mean).array().square().colwise().mean()).sqrt().matrix();
+  return s;
+}
+
+}  // namespace
+
+double frechet_feature_distance(const Eigen::MatrixXd& generated, const Eigen::MatrixXd& reference,
+                                FeatureNormalisation normalisation) {
+  const Statistics s = normalisation_statistics(generated, reference, normalisation);
+  if (normalisation == FeatureNormalisation::None)
+    return frechet_distance(fit_gaussian(generated), fit_gaussian(reference));
+  const Eigen::RowVectorXd scale = (s.std_dev.array() + kStdEpsilon).matrix();
   const auto normalise = [&](const Eigen::MatrixXd& x) -> Eigen::MatrixXd {
-    return ((x.rowwise() - mean).array().rowwise() / scale.array()).matrix();
+    return ((x.rowwise() - s.mean).array().rowwise() / scale.array()).matrix();
   };
   return frechet_distance(fit_gaussian(normalise(generated)), fit_gaussian(normalise(reference)));
+}
+
+std::vector<int> unscalable_dimensions(const Eigen::MatrixXd& generated, const Eigen::MatrixXd& reference,
+                                       FeatureNormalisation normalisation) {
+  const Statistics s = normalisation_statistics(generated, reference, normalisation);
+  std::vector<int> dimensions;
+  if (normalisation == FeatureNormalisation::None) return dimensions;
+  for (Eigen::Index d = 0; d < s.std_dev.size(); ++d)
+    // The guard dominates a std at or below it; a constant column's std is 0 up to round-off.
+    if (s.std_dev[d] <= kStdEpsilon && ((generated.col(d).array() - s.mean[d]).abs() > kStdEpsilon).any())
+      dimensions.push_back(static_cast<int>(d));
+  return dimensions;
 }
 
 }  // namespace dancepro::eval

@@ -3,9 +3,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <string>
 #include <vector>
 
+#include "dancepro/eval/frechet_distance.hpp"
 #include "dancepro/io/error.hpp"
+#include "dancepro/motion/bvh.hpp"
+#include "dancepro/motion/canonical.hpp"
+#include "dancepro/motion/forward_kinematics.hpp"
+#include "dancepro/motion/motion.hpp"
+#include "amateur_val.hpp"
+#include "support/test_paths.hpp"
 
 namespace dancepro::eval {
 namespace {
@@ -104,6 +113,38 @@ TEST(KineticFeatures, RejectsTooFewFramesAndBadOptions) {
   EXPECT_THROW(kinetic_features(ten, 1, kJoint0, bad), Error);
   EXPECT_THROW(kinetic_features(ten, 1, std::vector<int>{1}), Error);
   EXPECT_THROW(kinetic_features(ten, 3, kJoint0), Error);
+}
+
+// The 63-dim features (21 canonical joints, global positions) of the professional dances of one
+// split (../shared/data/aistpp/splits).
+Eigen::MatrixXd split_features(const std::string& split) {
+  const auto data = dancepro::test::shared_dir() / "data" / "aistpp";
+  std::ifstream names(data / "splits" / (split + ".txt"));
+  std::vector<Eigen::VectorXd> rows;
+  for (std::string name; std::getline(names, name);) {
+    const motion::Motion m = motion::motion_from_bvh(motion::read_bvh(data / "bvh" / (name + ".bvh")));
+    rows.push_back(kinetic_features(motion::global_positions(m), m.joint_count(), motion::kAistppCanonicalJoints));
+  }
+  Eigen::MatrixXd features(static_cast<Eigen::Index>(rows.size()), rows.front().size());
+  for (std::size_t i = 0; i < rows.size(); ++i) features.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
+  return features;
+}
+
+// DESIGN §6.7's different-dance baseline: the 20 professional test dances against the 20 val
+// dances, both normalisations, as ../shared/data/amateur_val/metrics.json gives them (5e-6: see
+// untouched_input_test.cpp on scipy's sqrtm).
+TEST(KineticFeatures, ProfessionalTestAgainstValGivesTheReferenceFid) {
+  const Eigen::MatrixXd test_set = split_features("test");
+  const Eigen::MatrixXd val_set = split_features("val");
+  ASSERT_EQ(test_set.rows(), 20);
+  ASSERT_EQ(test_set.cols(), 63);
+  const auto& expected = test::amateur_val_reference()["fid_k"]["protest20_vs_proval20"]["21joints"];
+  const double reference_norm = expected["gt_norm"];
+  const double union_norm = expected["union_norm"];
+  EXPECT_NEAR(frechet_feature_distance(test_set, val_set, FeatureNormalisation::Reference), reference_norm,
+              5e-6 * reference_norm);
+  EXPECT_NEAR(frechet_feature_distance(test_set, val_set, FeatureNormalisation::Union), union_norm, 5e-6 * union_norm);
+  EXPECT_NEAR(reference_norm, 20.73, 0.005);  // DESIGN §6.7 as printed
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace dancepro::eval {
 
@@ -35,5 +36,13 @@ enum class FeatureNormalisation {
 // FID between `generated` (N × d) and `reference` (M × d) after `normalisation`.
 double frechet_feature_distance(const Eigen::MatrixXd& generated, const Eigen::MatrixXd& reference,
                                 FeatureNormalisation normalisation = FeatureNormalisation::Reference);
+
+// The dimensions that `normalisation` cannot scale: constant in the statistics' set (std ≤ 1e−10)
+// while the generated set departs from that constant by more than 1e−10. The 1e−10 guard then multiplies their difference by
+// 1e10, so FID is dominated by them (≈ 1e20 · difference²) and means nothing. This happens with
+// few references, e.g. a boolean FID_g relation that none of 20 professional dances shows.
+// Always empty for None, and in practice for Union.
+std::vector<int> unscalable_dimensions(const Eigen::MatrixXd& generated, const Eigen::MatrixXd& reference,
+                                       FeatureNormalisation normalisation = FeatureNormalisation::Reference);
 
 }  // namespace dancepro::eval

@@ -1,0 +1,54 @@
+// A set of amateur dances with their professional sources and ground-truth alignments, read into
+// memory once as FK positions: everything the set metrics need (untouched_input.hpp), so that
+// several option sets can be evaluated without reading the files again.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dancepro/eval/amateur_manifest.hpp"
+#include "dancepro/motion/canonical.hpp"
+#include "dancepro/motion/skeleton.hpp"
+
+namespace dancepro::eval {
+
+// One dance as the metrics see it.
+struct DancePositions {
+  std::string name;
+  std::filesystem::path bvh;
+  motion::Skeleton skeleton;
+  double fps = 60;
+  std::int64_t frames = 0;
+  motion::CanonicalJoints canonical{};  // the 21 canonical joints in `skeleton`
+  // FK positions, frames × joints (skeleton.joint_count()), row-major, file units, global
+  // (root trajectory included), from rotations normalised as motion::global_positions does.
+  std::vector<Eigen::Vector3d> global;
+};
+
+// Root translation removed, root rotation kept: global[t, j] − global[t, root], the positions
+// motion::root_relative_positions gives (p_0 = 0), up to round-off.
+std::vector<Eigen::Vector3d> root_centred(const DancePositions& dance);
+
+struct AmateurDanceData {
+  DancePositions positions;
+  std::vector<double> gt_index;  // amateur frame per music frame (one per frame)
+  std::size_t professional = 0;  // index into DanceSet::professionals
+};
+
+struct DanceSet {
+  std::string joint_map;                    // name of the joint map that found the canonical joints
+  std::vector<AmateurDanceData> amateurs;   // in manifest order
+  std::vector<DancePositions> professionals;  // distinct, in order of first mention
+};
+
+// Reads every amateur and professional BVH and gt_index of `manifest`. `joint_map`: a preset
+// name ("aistpp", "cmu", …) or a YAML path (motion/joint_map.hpp); empty: the first preset that
+// fits the first dance. Throws dancepro::Error naming the file on unreadable files, frame counts
+// that disagree with the manifest, a skeleton the map does not fit, or an amateur whose joints
+// differ from its professional's.
+DanceSet load_dance_set(const AmateurManifest& manifest, const std::string& joint_map = "");
+
+}  // namespace dancepro::eval

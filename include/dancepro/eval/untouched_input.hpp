@@ -1,0 +1,69 @@
+// The metrics of the untouched amateur input against its professional source over a set of
+// dances (DESIGN §6.7 "Untouched input"): the reference values that an enhanced result is
+// compared with, and the faithfulness check of the augmentation (its amateur copies should
+// reproduce the shared amateur_val numbers).
+//
+// For the untouched input the alignment is the identity (amateur frame j at music frame j), and
+// poses are compared at the same frame index, so TimeError and PoseError need no model.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "dancepro/eval/dance_set.hpp"
+#include "dancepro/eval/frechet_distance.hpp"
+#include "dancepro/eval/kinetic_features.hpp"
+#include "dancepro/eval/smpl_joint_map.hpp"
+#include "dancepro/eval/summary.hpp"
+
+namespace dancepro::eval {
+
+// Which positions PoseError compares (§6.7 `--pose-space`).
+enum class PoseSpace {
+  RootCentred,  // root translation removed, root rotation kept (default)
+  Global,       // FK positions with the root trajectory
+};
+
+struct UntouchedInputOptions {
+  PoseSpace pose_space = PoseSpace::RootCentred;
+  bool pose_include_root = false;  // §6.7 `--joints 21`: the root too (0 error when root-centred)
+  Pooling pooling = Pooling::PerDance;  // §6.7 `--pool frames`, for TimeError and PoseError
+  // FID_k features; frame_time is taken from each dance. `legacy_energy_expenditure` is
+  // §6.7 `--legacy-ee`.
+  KineticFeatureOptions kinetic;
+  FeatureNormalisation fid_normalisation = FeatureNormalisation::Reference;  // §6.7 `--norm`
+  bool geometric = true;  // also FID_g
+  SmplRoles smpl_roles = default_smpl_roles();  // FID_g joints
+};
+
+struct DanceMetrics {
+  std::string name;
+  std::int64_t frames = 0;
+  double time_error = 0;  // frames
+  double pose_error = 0;  // skeleton units
+};
+
+struct UntouchedInputMetrics {
+  std::vector<DanceMetrics> dances;  // in the set's order
+  double time_error = 0;             // aggregated with options.pooling
+  Summary time_error_spread;         // over dances
+  double pose_error = 0;
+  Summary pose_error_spread;
+  double fid_k = 0;  // the amateur dances vs DanceSet::professionals
+  double fid_g = std::numeric_limits<double>::quiet_NaN();  // NaN unless options.geometric
+  // Feature dimensions that make the FID meaningless (frechet_distance.hpp,
+  // unscalable_dimensions): FID_g relations that no reference dance shows, for instance.
+  std::vector<int> fid_k_unscalable;
+  std::vector<int> fid_g_unscalable;
+  std::size_t reference_count = 0;  // professional dances
+  std::string joint_map;            // DanceSet::joint_map
+  double smpl_metres_per_unit = std::numeric_limits<double>::quiet_NaN();  // FID_g's scale (1st dance)
+};
+
+// The metrics of every amateur of `set` (FID: against all of set.professionals). Needs at least
+// 2 amateurs and 2 professionals (a covariance each).
+UntouchedInputMetrics evaluate_untouched_input(const DanceSet& set, const UntouchedInputOptions& options = {});
+
+}  // namespace dancepro::eval

@@ -1,0 +1,87 @@
+#include "dancepro/eval/dance_set.hpp"
+
+#include <map>
+#include <optional>
+
+#include "dancepro/io/error.hpp"
+#include "dancepro/io/npy.hpp"
+#include "dancepro/motion/bvh.hpp"
+#include "dancepro/motion/forward_kinematics.hpp"
+#include "dancepro/motion/joint_map.hpp"
+#include "dancepro/motion/motion.hpp"
+
+namespace dancepro::eval {
+namespace {
+
+motion::JointMap choose_joint_map(const std::string& joint_map, const DancePositions& first) {
+  if (!joint_map.empty()) return motion::load_joint_map(joint_map);
+  std::optional<motion::JointMap> detected = motion::detect_joint_map(first.skeleton);
+  if (!detected) throw Error(first.bvh.string(), "no joint map preset fits this skeleton; name a map");
+  return *detected;
+}
+
+DancePositions read_positions(const std::string& name, const std::filesystem::path& bvh) {
+  const motion::Motion m = motion::motion_from_bvh(motion::read_bvh(bvh));
+  DancePositions dance;
+  dance.name = name;
+  dance.bvh = bvh;
+  dance.skeleton = m.skeleton;
+  dance.fps = m.fps;
+  dance.frames = m.frames;
+  dance.global = motion::global_positions(m);
+  return dance;
+}
+
+void require_frames(const DancePositions& dance, const AmateurDance& item) {
+  if (dance.frames != item.frames)
+    throw Error(dance.bvh.string(), std::to_string(dance.frames) + " frames, but the manifest gives " +
+                                        std::to_string(item.frames) + " for " + item.name);
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> root_centred(const DancePositions& dance) {
+  const auto joints = static_cast<std::size_t>(dance.skeleton.joint_count());
+  std::vector<Eigen::Vector3d> positions(dance.global.size());
+  for (std::size_t t = 0; t * joints < dance.global.size(); ++t)
+    for (std::size_t j = 0; j < joints; ++j)
+      positions[t * joints + j] = dance.global[t * joints + j] - dance.global[t * joints];
+  return positions;
+}
+
+DanceSet load_dance_set(const AmateurManifest& manifest, const std::string& joint_map) {
+  if (manifest.dances.empty()) throw Error(manifest.file.string(), "no dances");
+  DanceSet set;
+  std::optional<motion::JointMap> map;
+  std::map<std::filesystem::path, std::size_t> professional_index;
+  for (const AmateurDance& item : manifest.dances) {
+    AmateurDanceData amateur;
+    amateur.positions = read_positions(item.name, item.bvh);
+    require_frames(amateur.positions, item);
+    if (!map) map = choose_joint_map(joint_map, amateur.positions);
+    amateur.positions.canonical = motion::resolve_canonical_joints(*map, amateur.positions.skeleton, item.bvh.string());
+
+    const auto [it, inserted] = professional_index.try_emplace(item.professional_bvh, set.professionals.size());
+    if (inserted) {
+      DancePositions professional = read_positions(item.professional, item.professional_bvh);
+      professional.canonical =
+          motion::resolve_canonical_joints(*map, professional.skeleton, item.professional_bvh.string());
+      set.professionals.push_back(std::move(professional));
+    }
+    amateur.professional = it->second;
+    const DancePositions& professional = set.professionals[amateur.professional];
+    if (amateur.positions.skeleton.names != professional.skeleton.names)
+      throw Error(item.bvh.string(), "joints differ from those of its professional " + item.professional);
+    require_frames(professional, item);
+
+    amateur.gt_index = io::read_npy(item.gt_index).to<double>();
+    if (static_cast<std::int64_t>(amateur.gt_index.size()) != item.frames)
+      throw Error(item.gt_index.string(), std::to_string(amateur.gt_index.size()) +
+                                              " music frames, but the dance has " + std::to_string(item.frames));
+    set.amateurs.push_back(std::move(amateur));
+  }
+  set.joint_map = map->name;
+  return set;
+}
+
+}  // namespace dancepro::eval

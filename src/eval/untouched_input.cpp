@@ -1,0 +1,98 @@
+#include "dancepro/eval/untouched_input.hpp"
+
+#include "dancepro/eval/geometric_features.hpp"
+#include "dancepro/eval/pose_error.hpp"
+#include "dancepro/eval/time_error.hpp"
+#include "dancepro/io/error.hpp"
+
+namespace dancepro::eval {
+namespace {
+
+// The feature rows FID_k and FID_g take from one dance.
+struct DanceFeatures {
+  Eigen::VectorXd kinetic;
+  Eigen::VectorXd geometric;
+  double metres_per_unit = 0;
+};
+
+DanceFeatures features_of(const DancePositions& dance, const UntouchedInputOptions& options) {
+  DanceFeatures f;
+  KineticFeatureOptions kinetic = options.kinetic;
+  kinetic.frame_time = 1.0 / dance.fps;
+  // DESIGN §6.4: global positions (root trajectory included) of the canonical joints.
+  f.kinetic = kinetic_features(dance.global, dance.skeleton.joint_count(), dance.canonical, kinetic);
+  if (options.geometric) {
+    f.metres_per_unit = smpl_scale_by_leg_length(motion::canonical_bone_lengths(dance.skeleton, dance.canonical));
+    f.geometric = geometric_features(dance.global, dance.skeleton.joint_count(),
+                                     resolve_smpl_joints(options.smpl_roles, dance.canonical), f.metres_per_unit);
+  }
+  return f;
+}
+
+Eigen::MatrixXd stack(const std::vector<DanceFeatures>& features, Eigen::VectorXd DanceFeatures::*row) {
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(features.size()), (features.front().*row).size());
+  for (std::size_t i = 0; i < features.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = (features[i].*row).transpose();
+  return m;
+}
+
+double dance_pose_error(const DancePositions& amateur, const DancePositions& professional,
+                        const UntouchedInputOptions& options) {
+  // DESIGN §6.3: the 20 non-root canonical joints by default, all 21 with `--joints 21`.
+  const std::span<const int> joints = options.pose_include_root ? std::span<const int>(amateur.canonical)
+                                                                : std::span<const int>(amateur.canonical).subspan(1);
+  const int joint_count = amateur.skeleton.joint_count();
+  if (options.pose_space == PoseSpace::Global)
+    return pose_error(amateur.global, professional.global, joint_count, joints);
+  return pose_error(root_centred(amateur), root_centred(professional), joint_count, joints);
+}
+
+}  // namespace
+
+UntouchedInputMetrics evaluate_untouched_input(const DanceSet& set, const UntouchedInputOptions& options) {
+  if (set.amateurs.size() < 2 || set.professionals.size() < 2)
+    throw Error("untouched input: FID needs at least 2 amateur and 2 professional dances, got " +
+                std::to_string(set.amateurs.size()) + " and " + std::to_string(set.professionals.size()));
+  UntouchedInputMetrics result;
+  std::vector<std::int64_t> frames;
+  std::vector<double> time_errors;
+  std::vector<double> pose_errors;
+  std::vector<DanceFeatures> amateur_features;
+  for (const AmateurDanceData& amateur : set.amateurs) {
+    const DancePositions& dance = amateur.positions;
+    DanceMetrics metrics;
+    metrics.name = dance.name;
+    metrics.frames = dance.frames;
+    metrics.time_error = time_error(identity_alignment(dance.frames), amateur.gt_index);
+    metrics.pose_error = dance_pose_error(dance, set.professionals.at(amateur.professional), options);
+    frames.push_back(metrics.frames);
+    time_errors.push_back(metrics.time_error);
+    pose_errors.push_back(metrics.pose_error);
+    result.dances.push_back(std::move(metrics));
+    amateur_features.push_back(features_of(dance, options));
+  }
+  std::vector<DanceFeatures> reference_features;
+  for (const DancePositions& professional : set.professionals)
+    reference_features.push_back(features_of(professional, options));
+
+  result.time_error = pool(time_errors, frames, options.pooling);
+  result.time_error_spread = summarize(time_errors);
+  result.pose_error = pool(pose_errors, frames, options.pooling);
+  result.pose_error_spread = summarize(pose_errors);
+  result.reference_count = set.professionals.size();
+  result.joint_map = set.joint_map;
+
+  const Eigen::MatrixXd kinetic = stack(amateur_features, &DanceFeatures::kinetic);
+  const Eigen::MatrixXd kinetic_reference = stack(reference_features, &DanceFeatures::kinetic);
+  result.fid_k = frechet_feature_distance(kinetic, kinetic_reference, options.fid_normalisation);
+  result.fid_k_unscalable = unscalable_dimensions(kinetic, kinetic_reference, options.fid_normalisation);
+  if (options.geometric) {
+    const Eigen::MatrixXd geometric = stack(amateur_features, &DanceFeatures::geometric);
+    const Eigen::MatrixXd geometric_reference = stack(reference_features, &DanceFeatures::geometric);
+    result.fid_g = frechet_feature_distance(geometric, geometric_reference, options.fid_normalisation);
+    result.fid_g_unscalable = unscalable_dimensions(geometric, geometric_reference, options.fid_normalisation);
+    result.smpl_metres_per_unit = reference_features.front().metres_per_unit;
+  }
+  return result;
+}
+
+}  // namespace dancepro::eval

@@ -1,0 +1,131 @@
+#include "dancepro/eval/untouched_input_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+namespace dancepro::eval {
+namespace {
+
+using json = nlohmann::ordered_json;  // keys in the order written: options before results
+
+std::string pose_label(const UntouchedInputOptions& options) {
+  return option_name(options.pose_space) + ", " + (options.pose_include_root ? "21" : "20") + " joints";
+}
+
+std::string kinetic_label(const UntouchedInputOptions& options) {
+  return options.kinetic.legacy_energy_expenditure ? "legacy EE" : "fixed EE";
+}
+
+std::string line(const char* format, auto... values) {
+  char text[256];
+  std::snprintf(text, sizeof text, format, values...);
+  return text;
+}
+
+std::string spread_row(const std::string& label, double value, const Summary& s) {
+  return line("%-46s %9.4f %9.4f %9.4f %9.4f\n", label.c_str(), value, s.min, s.median, s.max);
+}
+
+// A FID value, or why it means nothing.
+std::string fid_text(double value, const std::vector<int>& unscalable) {
+  if (unscalable.empty()) return line("%9.4f", value);
+  std::string dims;
+  for (const int d : unscalable) dims += (dims.empty() ? "" : ",") + std::to_string(d);
+  return line("ill-defined (%.3g): dimension(s) %s constant in the reference set; try --norm union", value,
+              dims.c_str());
+}
+
+json summary_json(double value, const Summary& s) {
+  return {{"value", value}, {"mean", s.mean}, {"min", s.min}, {"median", s.median}, {"max", s.max}};
+}
+
+// JSON has no NaN: a metric that was not computed is null.
+json number_or_null(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
+
+}  // namespace
+
+std::string option_name(PoseSpace space) { return space == PoseSpace::Global ? "global" : "root-centred"; }
+
+std::string option_name(Pooling pooling) { return pooling == Pooling::Frames ? "frames" : "dances"; }
+
+std::string option_name(FeatureNormalisation normalisation) {
+  switch (normalisation) {
+    case FeatureNormalisation::Reference: return "reference";
+    case FeatureNormalisation::Union: return "union";
+    case FeatureNormalisation::None: return "none";
+  }
+  return "reference";
+}
+
+std::string format_untouched_input_table(const AmateurManifest& manifest, const UntouchedInputMetrics& metrics,
+                                         const UntouchedInputOptions& options, bool per_dance) {
+  std::string out;
+  out += line("untouched input: %zu amateur dances of %s (schema %s) vs %zu professional dances\n",
+              metrics.dances.size(), manifest.file.string().c_str(), manifest.schema.c_str(),
+              metrics.reference_count);
+  out += "alignment: identity (amateur frame j at music frame j); poses at the same frame index\n\n";
+  if (per_dance) {
+    out += line("%-46s %9s %9s %9s\n", "dance", "frames", "TE", "PE");
+    for (const DanceMetrics& d : metrics.dances)
+      out += line("%-46s %9lld %9.4f %9.4f\n", d.name.c_str(), static_cast<long long>(d.frames), d.time_error,
+                  d.pose_error);
+    out += "\n";
+  }
+  out += line("%-46s %9s %9s %9s %9s\n", "metric", "value", "min", "median", "max");
+  const std::string pooled = options.pooling == Pooling::Frames ? ", frame-pooled" : "";
+  out += spread_row("TimeError (frames" + pooled + ")", metrics.time_error, metrics.time_error_spread);
+  out += spread_row("PoseError (" + pose_label(options) + pooled + ")", metrics.pose_error,
+                    metrics.pose_error_spread);
+  const std::string norm = option_name(options.fid_normalisation) + " norm";
+  out += line("%-46s %s\n", ("FID_k (63-dim, " + kinetic_label(options) + ", " + norm + ")").c_str(),
+              fid_text(metrics.fid_k, metrics.fid_k_unscalable).c_str());
+  if (options.geometric)
+    out += line("%-46s %s\n",
+                ("FID_g (32-dim, " + line("%.4f", metrics.smpl_metres_per_unit) + " m/unit, " + norm + ")").c_str(),
+                fid_text(metrics.fid_g, metrics.fid_g_unscalable).c_str());
+  out += "(TE/PE value: mean over " + std::string(options.pooling == Pooling::Frames ? "frames" : "dances") +
+         "; min/median/max over dances; PE in skeleton units)\n";
+  return out;
+}
+
+std::string format_untouched_input_json(const AmateurManifest& manifest, const UntouchedInputMetrics& metrics,
+                                        const UntouchedInputOptions& options) {
+  json smpl = json::object();
+  for (std::size_t i = 0; i < kSmplJointNames.size(); ++i)
+    smpl[std::string(kSmplJointNames[i])] = options.smpl_roles.role[i];
+  json dances = json::array();
+  for (const DanceMetrics& d : metrics.dances)
+    dances.push_back({{"name", d.name}, {"frames", d.frames}, {"time_error", d.time_error}, {"pose_error", d.pose_error}});
+
+  const json report = {
+      {"manifest", manifest.file.string()},
+      {"schema", manifest.schema},
+      {"alignment", "identity"},
+      {"options",
+       {{"joint_map", metrics.joint_map},
+        {"pose_space", option_name(options.pose_space)},
+        {"pose_joints", options.pose_include_root ? 21 : 20},
+        {"pool", option_name(options.pooling)},
+        {"kinetic",
+         {{"joints", 21}, {"positions", "global"}, {"window", options.kinetic.window},
+          {"up_axis", options.kinetic.up_axis}, {"legacy_ee", options.kinetic.legacy_energy_expenditure}}},
+        {"fid_norm", option_name(options.fid_normalisation)},
+        {"fid_reference", "the distinct professional dances of the manifest"},
+        {"fid_g", options.geometric},
+        {"fid_g_joints", smpl}}},
+      {"metrics",
+       {{"time_error", summary_json(metrics.time_error, metrics.time_error_spread)},
+        {"pose_error", summary_json(metrics.pose_error, metrics.pose_error_spread)},
+        {"fid_k", metrics.fid_k},
+        {"fid_k_unscalable_dimensions", metrics.fid_k_unscalable},
+        {"fid_g", number_or_null(metrics.fid_g)},
+        {"fid_g_unscalable_dimensions", metrics.fid_g_unscalable},
+        {"fid_g_metres_per_unit", number_or_null(metrics.smpl_metres_per_unit)},
+        {"dances", metrics.dances.size()},
+        {"references", metrics.reference_count}}},
+      {"dances", dances}};
+  return report.dump(1) + "\n";
+}
+
+}  // namespace dancepro::eval

@@ -1,0 +1,81 @@
+#include "dancepro/eval/dance_set.hpp"
+
+#include <gtest/gtest.h>
+
+#include "amateur_val.hpp"
+#include "dancepro/io/error.hpp"
+#include "dancepro/motion/bvh.hpp"
+#include "dancepro/motion/forward_kinematics.hpp"
+#include "dancepro/motion/motion.hpp"
+
+namespace dancepro::eval {
+namespace {
+
+AmateurManifest first_dances(std::size_t count) {
+  AmateurManifest m = read_amateur_manifest(test::amateur_val_folder() / "manifest.json", test::amateur_val_bvh_dir());
+  m.dances.resize(count);
+  return m;
+}
+
+TEST(DanceSet, LoadsEachProfessionalOnceWithTheCanonicalJoints) {
+  // The first 22 items are copy 1 of the 20 val dances and two of copy 2, whose professionals
+  // are already loaded.
+  const AmateurManifest manifest = first_dances(22);
+  const DanceSet set = load_dance_set(manifest);
+  EXPECT_EQ(set.joint_map, "aistpp");
+  ASSERT_EQ(set.amateurs.size(), 22u);
+  EXPECT_EQ(set.professionals.size(), 20u);
+  EXPECT_EQ(set.amateurs[20].professional, set.amateurs[0].professional);
+  const DancePositions& first = set.amateurs[0].positions;
+  EXPECT_EQ(first.name, manifest.dances[0].name);
+  EXPECT_EQ(first.frames, 480);
+  EXPECT_EQ(first.global.size(), 480u * 27);
+  EXPECT_EQ(first.canonical, motion::kAistppCanonicalJoints);
+  EXPECT_EQ(set.amateurs[0].gt_index.size(), 480u);
+  EXPECT_EQ(set.professionals[set.amateurs[0].professional].name, manifest.dances[0].professional);
+}
+
+TEST(DanceSet, RootCentredPositionsAreTheMotionModulesRootRelativeOnes) {
+  const DanceSet set = load_dance_set(first_dances(2));
+  const DancePositions& dance = set.amateurs[1].positions;
+  const auto expected = motion::root_relative_positions(motion::motion_from_bvh(motion::read_bvh(dance.bvh)));
+  const auto positions = root_centred(dance);
+  ASSERT_EQ(positions.size(), expected.size());
+  double largest = 0;
+  for (std::size_t k = 0; k < positions.size(); ++k) largest = std::max(largest, (positions[k] - expected[k]).norm());
+  EXPECT_LT(largest, 1e-12);
+}
+
+TEST(DanceSet, UsesTheNamedJointMap) {
+  EXPECT_EQ(load_dance_set(first_dances(2), "aistpp").joint_map, "aistpp");
+  EXPECT_THROW(load_dance_set(first_dances(2), "no_such_map"), Error);
+}
+
+TEST(DanceSet, RejectsAFrameCountThatDisagreesWithTheManifest) {
+  AmateurManifest m = first_dances(2);
+  m.dances[1].frames += 1;
+  try {
+    load_dance_set(m);
+    FAIL() << "accepted a wrong frame count";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(m.dances[1].name), std::string::npos) << e.what();
+  }
+}
+
+TEST(DanceSet, RejectsAMissingBvhOrGroundTruth) {
+  AmateurManifest m = first_dances(2);
+  m.dances[1].bvh = test::amateur_val_bvh_dir() / "absent.bvh";
+  EXPECT_THROW(load_dance_set(m), Error);
+  m = first_dances(2);
+  m.dances[0].gt_index = m.dances[1].gt_index.parent_path() / "absent.npy";
+  EXPECT_THROW(load_dance_set(m), Error);
+}
+
+TEST(DanceSet, RejectsGroundTruthOfTheWrongLength) {
+  AmateurManifest m = first_dances(3);
+  m.dances[0].gt_index = m.dances[2].gt_index;  // 576 music frames for a 480-frame dance
+  EXPECT_THROW(load_dance_set(m), Error);
+}
+
+}  // namespace
+}  // namespace dancepro::eval

@@ -11,6 +11,11 @@ target_sources(dancepro PRIVATE
   forward_kinematics.cpp
   canonical.cpp
   joint_map.cpp
+  bone_directions.cpp
+  motion_features.cpp
+  rotations_from_directions.cpp
+  jacobian_ik.cpp
+  resample.cpp
 )
 # The joint map presets ship in the source tree (configs/skeletons/, joint_map.hpp).
 set_source_files_properties(joint_map.cpp TARGET_DIRECTORY dancepro PROPERTIES

@@ -5,6 +5,17 @@ dancepro_test_suite(motion SOURCES
   bvh_reader_errors_test.cpp
   bvh_writer_test.cpp
   inspect_tool_test.cpp
+  skeleton_test.cpp
+  motion_test.cpp
+  rotations_test.cpp
+  forward_kinematics_test.cpp
+  canonical_test.cpp
+  joint_map_test.cpp
+  bone_directions_test.cpp
+  motion_features_test.cpp
+  rotations_from_directions_test.cpp
+  jacobian_ik_test.cpp
+  resample_test.cpp
 )
 add_dependencies(test_motion inspect)  # inspect_tool_test.cpp runs it
 

@@ -1,0 +1,111 @@
+// The kinematics jobs of the motion module on one dance, each repeated, timed inside the process
+// (the job alone) and, by bench/RESULTS.md's whole-process runs, against the `read` job as the
+// baseline that does everything but the job.
+//
+//   bench_kinematics JOB FILE.bvh [--repeat N] [--threads N]
+//
+//   read          parse the BVH and build the Motion (the baseline of the others)
+//   fk            global positions of every frame and joint (DESIGN §7: the authors' numpy
+//                 forward_rotations takes 57.5 ms for 2,878 frames × 27 joints)
+//   directions    bone directions → rotations, analytic (rotations_from_directions)
+//   ik            the authors' Jacobian IK, 20 iterations, damping 4, against the targets of
+//                 the augmentation's position blend with fixed weights (DESIGN §5.3 steps 5–6)
+//
+// Prints min / median / max of the job's own time over the repeats, and for `ik` the time per
+// frame.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "dancepro/motion/bone_directions.hpp"
+#include "dancepro/motion/canonical.hpp"
+#include "dancepro/motion/forward_kinematics.hpp"
+#include "dancepro/motion/jacobian_ik.hpp"
+#include "dancepro/motion/motion.hpp"
+#include "dancepro/motion/rotations_from_directions.hpp"
+
+namespace {
+
+using dancepro::motion::Motion;
+
+// DESIGN §5.3 step 5 on every frame, with the weight of joint j fixed at 0.3 or 2.2 (the two
+// clusters of the authors' draws), alternating by joint.
+std::vector<Eigen::Vector3d> blended_targets(const Motion& motion) {
+  const std::vector<int> limb = {3, 4, 5, 8, 9, 10, 19, 20, 21, 24, 25, 26};
+  const std::vector<int> spine = {12, 13, 15, 16};
+  const auto x = dancepro::motion::global_positions(motion);
+  std::vector<Eigen::Vector3d> y = x;
+  const int n = motion.joint_count();
+  for (int t = 0; t < motion.frames; ++t) {
+    for (int j = 1; j < n; ++j) {
+      const std::size_t i = static_cast<std::size_t>(t) * n + j;
+      const std::size_t p = static_cast<std::size_t>(t) * n + motion.skeleton.parents[j];
+      const Eigen::Vector3d e = x[i] - x[p];
+      const bool is_limb = std::find(limb.begin(), limb.end(), j) != limb.end();
+      const bool is_spine = std::find(spine.begin(), spine.end(), j) != spine.end();
+      if (!is_limb && !is_spine) {
+        y[i] = y[p] + e;
+        continue;
+      }
+      const double s = j % 2 ? 0.3 : 2.2, length = e.norm();
+      const Eigen::Vector3d up(0, is_limb ? -1 : 1, 0);
+      y[i] = y[p] + length * (s * e + (1 - s) * length * up).normalized();
+    }
+  }
+  return y;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: bench_kinematics read|fk|directions|ik FILE.bvh [--repeat N] [--threads N]\n");
+    return 2;
+  }
+  const std::string job = argv[1];
+  int repeat = 1, threads = 1;
+  for (int i = 3; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    if (flag == "--repeat") repeat = std::atoi(argv[i + 1]);
+    if (flag == "--threads") threads = std::atoi(argv[i + 1]);
+  }
+  try {
+    const Motion motion = dancepro::motion::motion_from_bvh(dancepro::motion::read_bvh(argv[2]));
+    const auto& canonical = dancepro::motion::kAistppCanonicalJoints;
+    const auto directions = dancepro::motion::bone_directions(motion, canonical);
+    const auto targets = job == "ik" ? blended_targets(motion) : std::vector<Eigen::Vector3d>{};
+    double sink = 0;
+    std::vector<double> seconds;
+    for (int r = 0; r < repeat; ++r) {
+      const auto start = std::chrono::steady_clock::now();
+      if (job == "fk") {
+        sink += dancepro::motion::global_positions(motion).back().x();
+      } else if (job == "directions") {
+        sink += dancepro::motion::rotations_from_directions(motion, canonical, directions).rotations.back().w();
+      } else if (job == "ik") {
+        sink += dancepro::motion::jacobian_ik(motion, targets, {}, threads).rotations.back().w();
+      } else if (job != "read") {
+        std::fprintf(stderr, "unknown job '%s'\n", job.c_str());
+        return 2;
+      }
+      seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    std::sort(seconds.begin(), seconds.end());
+    std::printf("%s: %d frames x %d joints, %d runs: min %.3f / median %.3f / max %.3f ms",
+                job.c_str(), motion.frames, motion.joint_count(), repeat, 1e3 * seconds.front(),
+                1e3 * seconds[seconds.size() / 2], 1e3 * seconds.back());
+    if (job == "ik") {
+      std::printf(" (median %.1f us per frame, %d thread%s)", 1e6 * seconds[seconds.size() / 2] / motion.frames,
+                  threads, threads == 1 ? "" : "s");
+    }
+    std::printf("  [%g]\n", sink);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,97 @@
+// Shared inputs of the kinematics tests: the shared AIST++ dances, small synthetic skeletons, and
+// distances between position arrays.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <filesystem>
+#include <random>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dancepro/motion/bvh.hpp"
+#include "dancepro/motion/motion.hpp"
+#include "support/test_paths.hpp"
+
+namespace dancepro::test {
+
+// The 40 shared val/test dances (DESIGN §3.1), sorted.
+inline std::vector<std::filesystem::path> shared_dance_paths() {
+  std::vector<std::filesystem::path> paths;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(shared_dir() / "data/aistpp/bvh")) {
+    if (entry.path().extension() == ".bvh") paths.push_back(entry.path());
+  }
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
+inline std::filesystem::path first_shared_dance() {
+  return shared_dir() / "data/aistpp/bvh/gBR_sBM_cAll_d04_mBR0_ch01.bvh";
+}
+
+inline motion::Motion load_motion(const std::filesystem::path& path) {
+  return motion::motion_from_bvh(motion::read_bvh(path));
+}
+
+// The first `frames` frames of `motion`.
+inline motion::Motion first_frames(const motion::Motion& motion, int frames) {
+  motion::Motion out = motion;
+  out.frames = std::min(frames, motion.frames);
+  out.rotations.resize(static_cast<std::size_t>(out.frames) * motion.joint_count());
+  out.root_positions.resize(static_cast<std::size_t>(out.frames));
+  return out;
+}
+
+inline double max_distance(std::span<const Eigen::Vector3d> a, std::span<const Eigen::Vector3d> b) {
+  EXPECT_EQ(a.size(), b.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    worst = std::max(worst, (a[i] - b[i]).norm());
+  }
+  return worst;
+}
+
+// The angle between the rotations of two quaternions (radians; sign-blind).
+inline double rotation_angle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  return a.normalized().angularDistance(b.normalized());
+}
+
+inline Eigen::Quaterniond random_rotation(std::mt19937& rng) {
+  std::normal_distribution<double> normal;
+  Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));
+  return q.normalized();
+}
+
+// A skeleton from names and parents, offsets given per joint.
+inline motion::Skeleton make_skeleton(std::vector<std::string> names, std::vector<int> parents,
+                                      std::vector<Eigen::Vector3d> offsets) {
+  motion::Skeleton skeleton;
+  skeleton.names = std::move(names);
+  skeleton.parents = std::move(parents);
+  skeleton.offsets = std::move(offsets);
+  return skeleton;
+}
+
+// `frames` frames of random rotations (each joint within `spread` radians of identity) and a
+// random root track.
+inline motion::Motion random_motion(const motion::Skeleton& skeleton, int frames, double spread,
+                                    std::mt19937& rng) {
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  motion::Motion motion;
+  motion.skeleton = skeleton;
+  motion.frames = frames;
+  for (int t = 0; t < frames; ++t) {
+    for (int j = 0; j < skeleton.joint_count(); ++j) {
+      const Eigen::Vector3d axis = Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng));
+      motion.rotations.emplace_back(Eigen::AngleAxisd(spread * uniform(rng), axis.normalized()));
+    }
+    motion.root_positions.emplace_back(10 * uniform(rng), 18 + uniform(rng), 10 * uniform(rng));
+  }
+  return motion;
+}
+
+}  // namespace dancepro::test

@@ -1,0 +1,133 @@
+#include "dancepro/motion/motion.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "dancepro/io/error.hpp"
+#include "dancepro/motion/forward_kinematics.hpp"
+#include "dancepro/motion/rotations.hpp"
+#include "kinematics_fixtures.hpp"
+
+namespace dancepro::motion {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180;
+
+// A root with positions and ZYX rotations, a joint with XZY rotations and position channels, a
+// joint with one rotation channel. Two frames.
+const char* const kMixedChannels =
+    "HIERARCHY\n"
+    "ROOT Root\n{\n  OFFSET 1 2 3\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+    "  JOINT Mid\n  {\n    OFFSET 0 1 0\n"
+    "    CHANNELS 6 Xposition Yposition Zposition Xrotation Zrotation Yrotation\n"
+    "    JOINT Tip\n    {\n      OFFSET 0 2 0\n      CHANNELS 1 Yrotation\n"
+    "      End Site\n      {\n        OFFSET 0 1 0\n      }\n    }\n  }\n}\n"
+    "MOTION\nFrames: 2\nFrame Time: 0.008333333\n"
+    "10 20 30 30 -40 50 0 1 0 10 20 30 45\n"
+    "11 21 31 170 80 -175 0 1 0 -120 60 170 -170\n";
+
+TEST(MotionFromBvh, ZyxChannelsGiveQzQyQx) {
+  const BvhFile bvh = read_bvh(test::first_shared_dance());
+  const Motion motion = motion_from_bvh(bvh);
+  ASSERT_EQ(motion.frames, bvh.frame_count);
+  ASSERT_EQ(motion.joint_count(), 27);
+  for (const int t : {0, 17, motion.frames - 1}) {
+    for (const int j : {0, 3, 19}) {
+      const double* v = bvh.frame(t).data() + bvh.channel_offset(j) + (j == 0 ? 3 : 0);
+      const Eigen::Quaterniond expected =
+          Eigen::AngleAxisd(v[0] * kDegree, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(v[1] * kDegree, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(v[2] * kDegree, Eigen::Vector3d::UnitX());
+      EXPECT_LT((motion.rotation(t, j).coeffs() - expected.coeffs()).norm(), 1e-14);
+    }
+  }
+}
+
+TEST(MotionFromBvh, RootTrackAndRateComeFromTheFile) {
+  const Motion motion = motion_from_bvh(parse_bvh(kMixedChannels));
+  EXPECT_NEAR(motion.fps, 120, 1e-4);  // Frame Time 0.008333333
+  EXPECT_EQ(motion.root_positions[0], Eigen::Vector3d(10, 20, 30));
+  EXPECT_EQ(motion.root_positions[1], Eigen::Vector3d(11, 21, 31));
+}
+
+TEST(MotionFromBvh, AnyChannelOrderIsTheProductInFileOrder) {
+  const Motion motion = motion_from_bvh(parse_bvh(kMixedChannels));
+  const Eigen::Quaterniond mid = quaternion_from_euler(
+      Eigen::Vector3d(10, 20, 30) * kDegree, EulerOrder::XZY);
+  EXPECT_LT((motion.rotation(0, 1).coeffs() - mid.coeffs()).norm(), 1e-14);
+  const Eigen::Quaterniond tip = axis_rotation(1, 45 * kDegree);
+  EXPECT_LT((motion.rotation(0, 2).coeffs() - tip.coeffs()).norm(), 1e-14);
+}
+
+TEST(MotionFromBvh, RejectsSeveralRoots) {
+  BvhFile bvh = parse_bvh(kMixedChannels);
+  bvh.joints[1].parent = -1;
+  EXPECT_THROW(motion_from_bvh(bvh), Error);
+}
+
+TEST(BvhFromMotion, RoundTripKeepsEverySharedDance) {
+  for (const auto& path : test::shared_dance_paths()) {
+    SCOPED_TRACE(path.filename().string());
+    const BvhFile original = read_bvh(path);
+    const Motion motion = motion_from_bvh(original);
+    const BvhFile written = bvh_from_motion(motion, original);
+    EXPECT_EQ(written.frame_count, original.frame_count);
+    EXPECT_DOUBLE_EQ(written.frame_time, original.frame_time);
+    const Motion again = motion_from_bvh(written);
+    double worst = 0;
+    for (std::size_t i = 0; i < motion.rotations.size(); ++i) {
+      worst = std::max(worst, test::rotation_angle(motion.rotations[i], again.rotations[i]));
+    }
+    EXPECT_LT(worst, 1e-12);
+    EXPECT_EQ(again.root_positions, motion.root_positions);
+  }
+}
+
+TEST(BvhFromMotion, WritesContinuousAnglesAcrossTheWrap) {
+  // A turn about z through ±180°: the written Zrotation keeps increasing instead of jumping.
+  BvhFile layout = parse_bvh(kMixedChannels);
+  Motion motion = motion_from_bvh(layout);
+  motion.frames = 40;
+  motion.rotations.assign(40 * 3, Eigen::Quaterniond::Identity());
+  motion.root_positions.assign(40, Eigen::Vector3d::Zero());
+  for (int t = 0; t < 40; ++t) motion.rotation(t, 0) = axis_rotation(2, (150.0 + 2 * t) * kDegree);
+  const BvhFile written = bvh_from_motion(motion, layout);
+  for (int t = 0; t < 40; ++t) {
+    EXPECT_NEAR(written.frame(t)[3], 150.0 + 2 * t, 1e-9) << "frame " << t;  // Zrotation
+    EXPECT_NEAR(written.frame(t)[4], 0, 1e-9);
+    EXPECT_NEAR(written.frame(t)[5], 0, 1e-9);
+  }
+}
+
+TEST(BvhFromMotion, KeepsPartialRotationChannelsAndRestOffsets) {
+  const BvhFile layout = parse_bvh(kMixedChannels);
+  const Motion motion = motion_from_bvh(layout);
+  const BvhFile written = bvh_from_motion(motion, layout);
+  for (int t = 0; t < 2; ++t) {
+    // Mid's position channels hold its rest offset.
+    EXPECT_EQ(written.frame(t)[6], 0);
+    EXPECT_EQ(written.frame(t)[7], 1);
+    EXPECT_EQ(written.frame(t)[8], 0);
+  }
+  // Tip's single Yrotation comes back, turned by 360° where that is nearer the previous frame.
+  EXPECT_NEAR(written.frame(0)[12], 45, 1e-9);
+  EXPECT_NEAR(written.frame(1)[12], 190, 1e-9);
+  const Motion again = motion_from_bvh(written);
+  for (std::size_t i = 0; i < motion.rotations.size(); ++i) {
+    EXPECT_LT(test::rotation_angle(motion.rotations[i], again.rotations[i]), 1e-12);
+  }
+}
+
+TEST(BvhFromMotion, RejectsTheLayoutOfAnotherSkeleton) {
+  const BvhFile layout = parse_bvh(kMixedChannels);
+  const Motion motion = test::load_motion(test::first_shared_dance());
+  EXPECT_THROW(bvh_from_motion(motion, layout), Error);
+  std::string text = kMixedChannels;
+  text.replace(text.find("JOINT Tip"), 9, "JOINT Toe");
+  EXPECT_THROW(bvh_from_motion(motion_from_bvh(layout), parse_bvh(text)), Error);
+}
+
+}  // namespace
+}  // namespace dancepro::motion

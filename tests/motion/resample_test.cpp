@@ -1,0 +1,76 @@
+#include "dancepro/motion/resample.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <random>
+
+#include "dancepro/io/error.hpp"
+#include "dancepro/motion/rotations.hpp"
+#include "kinematics_fixtures.hpp"
+
+namespace dancepro::motion {
+namespace {
+
+TEST(Resample, HalvingTheRateKeepsEveryOtherFrame) {
+  Motion motion = test::first_frames(test::load_motion(test::first_shared_dance()), 101);
+  motion.fps = 120;
+  const Motion half = resample(motion, 60);
+  EXPECT_EQ(half.fps, 60);
+  ASSERT_EQ(half.frames, 51);
+  for (int i = 0; i < half.frames; ++i) {
+    EXPECT_TRUE(std::equal(half.frame(i).begin(), half.frame(i).end(), motion.frame(2 * i).begin()));
+    EXPECT_EQ(half.root_positions[i], motion.root_positions[2 * i]);
+  }
+}
+
+TEST(Resample, DoublingThenHalvingIsTheIdentity) {
+  // The file's Frame Time 0.016667 (59.9988 fps) counts as 60.
+  const Motion motion = test::first_frames(test::load_motion(test::first_shared_dance()), 80);
+  ASSERT_NE(motion.fps, 60.0);
+  const Motion doubled = resample(motion, 120);
+  EXPECT_EQ(doubled.frames, 159);
+  const Motion back = resample(doubled, 60);
+  EXPECT_EQ(back.frames, motion.frames);
+  EXPECT_EQ(back.rotations, motion.rotations);
+  EXPECT_EQ(back.root_positions, motion.root_positions);
+}
+
+TEST(Resample, InBetweenFramesSlerpAlongTheShorterArc) {
+  // Two frames 40° apart about y, the second stored as the antipodal quaternion: the midpoint
+  // is the 20° rotation, unit length (a component lerp would shrink toward zero).
+  Motion motion = test::first_frames(test::load_motion(test::first_shared_dance()), 2);
+  const double degree = std::numbers::pi / 180;
+  for (int j = 0; j < motion.joint_count(); ++j) {
+    motion.rotation(0, j) = axis_rotation(1, 10 * degree);
+    motion.rotation(1, j) = axis_rotation(1, 50 * degree);
+    motion.rotation(1, j).coeffs() *= -1;
+  }
+  motion.root_positions = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2, 4, -6)};
+  const Motion doubled = resample(motion, 120);
+  ASSERT_EQ(doubled.frames, 3);
+  for (int j = 0; j < motion.joint_count(); ++j) {
+    EXPECT_NEAR(doubled.rotation(1, j).norm(), 1, 1e-15);
+    EXPECT_LT(test::rotation_angle(doubled.rotation(1, j), axis_rotation(1, 30 * degree)), 1e-12);
+  }
+  EXPECT_EQ(doubled.root_positions[1], Eigen::Vector3d(1, 2, -3));
+}
+
+TEST(Resample, UnevenRatesCoverTheSameTime) {
+  Motion motion = test::first_frames(test::load_motion(test::first_shared_dance()), 100);
+  motion.fps = 50;
+  const Motion out = resample(motion, 60);
+  EXPECT_EQ(out.frames, 119);  // ⌊99 · 60/50⌋ + 1: the last output frame is input time 98.33
+  EXPECT_EQ(out.frame(0)[3], motion.frame(0)[3]);
+  EXPECT_EQ(out.frame(6)[3], motion.frame(5)[3]);  // 6 · 50/60 = 5 exactly
+}
+
+TEST(Resample, RejectsNonPositiveRatesAndEmptyMotions) {
+  const Motion motion = test::first_frames(test::load_motion(test::first_shared_dance()), 4);
+  EXPECT_THROW(resample(motion, 0), Error);
+  EXPECT_THROW(resample(motion, -60), Error);
+  EXPECT_THROW(resample(test::first_frames(motion, 0), 60), Error);
+}
+
+}  // namespace
+}  // namespace dancepro::motion

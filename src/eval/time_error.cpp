@@ -1,58 +1,25 @@
 #include "dancepro/eval/time_error.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <string>
 
-#include "dancepro/eval/summary.hpp"
 #include "dancepro/io/error.hpp"
 
 namespace dancepro::eval {
 
-std::vector<PathCell> path_cells(std::span<const std::int64_t> interleaved_pairs) {
-  if (interleaved_pairs.size() % 2 != 0)
-    throw Error("alignment path: " + std::to_string(interleaved_pairs.size()) +
-                " values do not form (motion, music) pairs");
-  std::vector<PathCell> cells(interleaved_pairs.size() / 2);
-  for (std::size_t k = 0; k < cells.size(); ++k)
-    cells[k] = {interleaved_pairs[2 * k], interleaved_pairs[2 * k + 1]};
-  return cells;
-}
-
-std::vector<double> matched_motion_frames(std::span<const PathCell> path, std::int64_t music_frames,
-                                          PathReduction reduction) {
-  if (music_frames <= 0) throw Error("alignment path: no music frames");
-  std::vector<std::vector<std::int64_t>> columns(static_cast<std::size_t>(music_frames));
-  for (const PathCell& cell : path) {
-    if (cell.motion < 0 || cell.music < 0 || cell.music >= music_frames)
-      throw Error("alignment path: cell (" + std::to_string(cell.motion) + ", " +
-                  std::to_string(cell.music) + ") outside " + std::to_string(music_frames) +
-                  " music frames");
-    columns[static_cast<std::size_t>(cell.music)].push_back(cell.motion);
-  }
-  std::vector<double> matched(columns.size());
-  for (std::size_t j = 0; j < columns.size(); ++j) {
-    std::vector<std::int64_t>& frames = columns[j];
-    if (frames.empty())
-      throw Error("alignment path: music frame " + std::to_string(j) + " has no matched motion frame");
-    switch (reduction) {
-      case PathReduction::Mean:
-        matched[j] = static_cast<double>(std::accumulate(frames.begin(), frames.end(), std::int64_t{0})) /
-                     static_cast<double>(frames.size());
-        break;
-      case PathReduction::Median: {
-        std::vector<double> values(frames.begin(), frames.end());
-        matched[j] = median(values);
-        break;
-      }
-      case PathReduction::First:
-        matched[j] = static_cast<double>(*std::min_element(frames.begin(), frames.end()));
-        break;
-      case PathReduction::Last:
-        matched[j] = static_cast<double>(*std::max_element(frames.begin(), frames.end()));
-        break;
-    }
+std::vector<double> matched_motion_frames(const align::Path& path, std::int64_t motion_frames,
+                                          std::int64_t music_frames, PathReduction reduction) {
+  if (reduction == PathReduction::Mean || reduction == PathReduction::Median)
+    return align::mean_row_per_column(path, motion_frames, music_frames);
+  align::check_path(path, motion_frames, music_frames);
+  // The path is monotone, so a column's first cell has its lowest row and its last the highest.
+  std::vector<double> matched(static_cast<std::size_t>(music_frames));
+  std::vector<bool> seen(matched.size(), false);
+  for (const align::PathStep& step : path) {
+    const auto j = static_cast<std::size_t>(step.col);
+    if (reduction == PathReduction::Last || !seen[j]) matched[j] = static_cast<double>(step.row);
+    seen[j] = true;
   }
   return matched;
 }

@@ -14,8 +14,8 @@
 namespace dancepro::eval {
 namespace {
 
-// A monotone path over 5 motion × 3 music frames; music frame 1 holds motion frames 1, 2, 3.
-const std::vector<PathCell> kPath = {{0, 0}, {1, 1}, {2, 1}, {3, 1}, {4, 2}};
+// A DTW path over 5 motion × 3 music frames; music frame 1 holds motion frames 1, 2, 3.
+const align::Path kPath = {{0, 0}, {1, 1}, {2, 1}, {3, 1}, {4, 2}};
 
 TEST(TimeError, IsZeroForIdenticalIndices) {
   const std::vector<double> index = {0.0, 0.4, 2.5, 3.0};
@@ -39,50 +39,46 @@ TEST(IdentityAlignment, MapsEveryMusicFrameToTheSameMotionFrame) {
 }
 
 TEST(MatchedMotionFrames, MeanIsTheDefaultColumnReduction) {
-  EXPECT_EQ(matched_motion_frames(kPath, 3), (std::vector<double>{0, 2, 4}));
+  EXPECT_EQ(matched_motion_frames(kPath, 5, 3), (std::vector<double>{0, 2, 4}));
 }
 
 TEST(MatchedMotionFrames, FirstAndLastTakeTheColumnEnds) {
-  EXPECT_EQ(matched_motion_frames(kPath, 3, PathReduction::First), (std::vector<double>{0, 1, 4}));
-  EXPECT_EQ(matched_motion_frames(kPath, 3, PathReduction::Last), (std::vector<double>{0, 3, 4}));
+  EXPECT_EQ(matched_motion_frames(kPath, 5, 3, PathReduction::First), (std::vector<double>{0, 1, 4}));
+  EXPECT_EQ(matched_motion_frames(kPath, 5, 3, PathReduction::Last), (std::vector<double>{0, 3, 4}));
 }
 
-TEST(MatchedMotionFrames, MedianDiffersFromMeanOnlyOnAGappedColumn) {
-  EXPECT_EQ(matched_motion_frames(kPath, 3, PathReduction::Median), (std::vector<double>{0, 2, 4}));
-  const std::vector<PathCell> gapped = {{0, 0}, {1, 0}, {5, 0}};
-  EXPECT_EQ(matched_motion_frames(gapped, 1, PathReduction::Median), (std::vector<double>{1}));
-  EXPECT_EQ(matched_motion_frames(gapped, 1, PathReduction::Mean), (std::vector<double>{2}));
+TEST(MatchedMotionFrames, FirstAndLastFollowAHorizontalRun) {
+  // Motion frame 1 held over music frames 1–3: each of those columns has one cell.
+  const align::Path path = {{0, 0}, {1, 1}, {1, 2}, {1, 3}, {2, 4}};
+  EXPECT_EQ(matched_motion_frames(path, 3, 5, PathReduction::First), (std::vector<double>{0, 1, 1, 1, 2}));
+  EXPECT_EQ(matched_motion_frames(path, 3, 5, PathReduction::Last), (std::vector<double>{0, 1, 1, 1, 2}));
 }
 
-TEST(MatchedMotionFrames, RejectsAMusicFrameWithoutMatch) {
-  const std::vector<PathCell> path = {{0, 0}, {1, 2}};
-  EXPECT_THROW(matched_motion_frames(path, 3), Error);
+TEST(MatchedMotionFrames, RejectsWhatIsNotADtwPath) {
+  const align::Path gap = {{0, 0}, {2, 2}};  // skips music frame 1
+  EXPECT_THROW(matched_motion_frames(gap, 3, 3), Error);
+  EXPECT_THROW(matched_motion_frames(gap, 3, 3, PathReduction::First), Error);
+  EXPECT_THROW(matched_motion_frames(kPath, 5, 4), Error);  // does not end in the last column
 }
 
-TEST(MatchedMotionFrames, RejectsACellOutsideTheMusic) {
-  const std::vector<PathCell> path = {{0, 0}, {1, 1}, {2, 3}};
-  EXPECT_THROW(matched_motion_frames(path, 2), Error);
-}
-
-TEST(PathCells, ReadsInterleavedMotionMusicPairs) {
-  const std::vector<std::int64_t> values = {0, 0, 1, 0, 2, 1};
-  const auto cells = path_cells(values);
-  ASSERT_EQ(cells.size(), 3u);
-  EXPECT_EQ(cells[1].motion, 1);
-  EXPECT_EQ(cells[1].music, 0);
-  EXPECT_THROW(path_cells(std::vector<std::int64_t>{0, 0, 1}), Error);
-}
-
-// On a real DTW path (monotone, continuous) every column is a run of consecutive motion frames,
-// so the mean and the median reductions agree and m̂ never decreases.
-TEST(MatchedMotionFrames, MeanEqualsMedianOnTheGoldenDtwPath) {
-  const auto array = io::read_npy(test::shared_dir() / "golden" / "dtw" / "band_rand_200x200_r10.path.npy");
-  const auto cells = path_cells(array.to<std::int64_t>());
-  const std::int64_t music_frames = cells.back().music + 1;
-  const auto mean = matched_motion_frames(cells, music_frames, PathReduction::Mean);
-  const auto median_index = matched_motion_frames(cells, music_frames, PathReduction::Median);
+// On a real DTW path every column is a run of consecutive motion frames: First ≤ Mean ≤ Last,
+// Mean is their midpoint, and m̂ never decreases.
+TEST(MatchedMotionFrames, ColumnReductionsOfTheGoldenDtwPathAreConsistent) {
+  const std::vector<std::int64_t> values =
+      io::read_npy(test::shared_dir() / "golden" / "dtw" / "band_rand_200x200_r10.path.npy").to<std::int64_t>();
+  align::Path path;
+  for (std::size_t k = 0; k + 1 < values.size(); k += 2) path.push_back({values[k], values[k + 1]});
+  const auto mean = matched_motion_frames(path, 200, 200);
+  const auto median_index = matched_motion_frames(path, 200, 200, PathReduction::Median);
+  const auto first = matched_motion_frames(path, 200, 200, PathReduction::First);
+  const auto last = matched_motion_frames(path, 200, 200, PathReduction::Last);
   EXPECT_EQ(mean, median_index);
-  for (std::size_t j = 1; j < mean.size(); ++j) EXPECT_GE(mean[j], mean[j - 1]);
+  for (std::size_t j = 0; j < mean.size(); ++j) {
+    EXPECT_EQ(mean[j], 0.5 * (first[j] + last[j])) << j;
+    if (j > 0) {
+      EXPECT_GE(first[j], last[j - 1]) << j;
+    }
+  }
 }
 
 // DESIGN §6.7 reference: the untouched input (identity path) against gt_index on the 80

@@ -11,28 +11,22 @@
 #include <span>
 #include <vector>
 
+#include "dancepro/align/path.hpp"
+
 namespace dancepro::eval {
-
-// One cell of a DTW path: motion (amateur) frame i, music frame j — the (row, column) pairs of
-// the `dtw` tool's int64 [K, 2] .npy output (DESIGN §5.5).
-struct PathCell {
-  std::int64_t motion = 0;
-  std::int64_t music = 0;
-};
-
-// The pairs of an int64 [K, 2] array, C order: values[2k] = motion, values[2k+1] = music.
-std::vector<PathCell> path_cells(std::span<const std::int64_t> interleaved_pairs);
 
 // How the motion frames that a path matches to one music frame become one index (§6.7
 // `--te-reduce`). Mean is the default: it is what the enhancement network computes with its
-// column-normalised path matrix (§5.4). On a monotone, continuous DTW path the frames of a
-// column are consecutive, so Mean and Median coincide there; they differ only on other paths.
+// column-normalised path matrix (§5.4; align::mean_row_per_column). A DTW path is monotone and
+// continuous, so the frames of a column are consecutive and Median equals Mean; the option is
+// kept because §6.2 names it.
 enum class PathReduction { Mean, Median, First, Last };
 
-// m̂(j) for j = 0 … music_frames−1. Cells may come in any order. Throws dancepro::Error if a
-// cell lies outside [0, ∞) × [0, music_frames) or a music frame has no cell.
-std::vector<double> matched_motion_frames(std::span<const PathCell> path, std::int64_t music_frames,
-                                          PathReduction reduction = PathReduction::Mean);
+// m̂(j) for j = 0 … music_frames − 1 from a DTW path of a motion_frames × music_frames matrix
+// (rows: amateur frames, columns: music frames). Throws dancepro::Error unless `path` is such a
+// path (align::check_path).
+std::vector<double> matched_motion_frames(const align::Path& path, std::int64_t motion_frames,
+                                          std::int64_t music_frames, PathReduction reduction = PathReduction::Mean);
 
 // m̂(j) = j: the untouched input, performed frame for frame against the music.
 std::vector<double> identity_alignment(std::int64_t frames);

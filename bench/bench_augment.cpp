@@ -1,12 +1,13 @@
 // Where the time of key-pose augmentation goes, one thread, stage by stage, over the first
 // --limit dances of a split list (default all): reading and parsing the BVH, the analysis (FK,
 // motion beats, key points), the spatial part (draws, blend, Jacobian IK), the temporal part
-// (shifts, warp, ground truth) and formatting the amateur BVH (not written).
+// (shifts, warp, ground truth) and formatting the amateur BVH (not written). Stages are timed in
+// CPU time of the thread, so that a busy machine does not inflate them.
 //
 //   bench_augment --split LIST.txt --bvh-dir DIR [--copies 4] [--limit N] [key=value ...]
 //
 // The whole job (all cores, files written) is what `augment` does; bench/RESULTS.md times that.
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -23,11 +24,18 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
+// CPU seconds of the calling thread.
+double thread_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
+
+struct Clock {
+  static double now() { return thread_seconds(); }
+};
+
+double seconds_since(double start) { return thread_seconds() - start; }
 
 }  // namespace
 
@@ -96,7 +104,7 @@ int main(int argc, char** argv) {
   std::printf("%zu dances x %d copies, %lld amateur frames, %.1f MB of BVH text\n", dances.size(),
               copies, frames, bytes / 1e6);
   std::printf("read+parse %.2f s | analyse %.2f s | spatial (blend + IK) %.2f s | temporal %.2f s | "
-              "format BVH %.2f s | total %.2f s = %.0f frames/s on one thread\n",
+              "format BVH %.2f s | total %.2f s = %.0f frames per CPU second\n",
               read, analyse, spatial, temporal, format, total, frames / total);
   return 0;
 }

@@ -17,3 +17,11 @@ dancepro_test_suite(augment SOURCES
 # the binary, so it is built with them.
 target_compile_definitions(test_augment PRIVATE DANCEPRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_augment augment)
+
+# The issue's faithfulness check on the 20 val dances × 4 copies, twice (~30 s on 2 cores):
+# label `long`, which the ci and release test presets exclude. Run it with
+# `ctest --test-dir build/release -L long -R Faithfulness --verbose`.
+add_executable(test_augment_long faithfulness_test.cpp)
+target_link_libraries(test_augment_long PRIVATE dancepro_warnings dancepro_test_support GTest::gtest_main)
+gtest_discover_tests(test_augment_long DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 600
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

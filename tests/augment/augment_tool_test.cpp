@@ -68,12 +68,13 @@ TEST(AugmentTool, BadArgumentsExitTwo) {
 }
 
 TEST(AugmentTool, AnInterruptedRunLeavesOnlyCompleteFiles) {
+  // 20 dances × 12 copies take several seconds; SIGINT arrives after one, mid-write somewhere.
   const auto dir = test::output_dir("interrupt");
   const std::string run =
       augment_command("--split " + quoted(kShared / "splits/val.txt") + " --bvh-dir " +
-                      quoted(kShared / "bvh") + " --out " + quoted(dir / "out") + " --threads 2");
+                      quoted(kShared / "bvh") + " --out " + quoted(dir / "out") + " --threads 2 --copies 12");
   std::string output;
-  test::run_command("(" + run + " & pid=$!; sleep 1.5; kill -INT $pid; wait $pid; echo rc=$?)", &output);
+  test::run_command("(" + run + " & pid=$!; sleep 1; kill -INT $pid; wait $pid; echo rc=$?)", &output);
   EXPECT_NE(output.find("rc=130"), std::string::npos) << output;  // killed by SIGINT
   ASSERT_TRUE(fs::exists(dir / "out"));
   EXPECT_FALSE(fs::exists(dir / "out/manifest.json"));

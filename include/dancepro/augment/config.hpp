@@ -1,6 +1,7 @@
 // The parameters of key-pose augmentation (DESIGN §5.3), one plain struct whose defaults are the
 // paper's and the authors' code's, and the schema that reads it from YAML (`configs/augment.yaml`)
-// and `key=value` overrides.
+// and `key=value` overrides. Every length is in frames of the input; the defaults assume 60 fps
+// (the AIST++ rate), so a dance at another rate is best resampled first (motion/resample.hpp).
 #pragma once
 
 #include <string>

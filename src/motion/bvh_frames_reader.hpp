@@ -1,5 +1,5 @@
 // Internal to the BVH reader: the frames of the MOTION block, one line each. This is where the
-// time goes (70 M values in the full set), so it scans lines with memchr and numbers with
+// time goes (72 M values in the full set), so it scans lines with memchr and numbers with
 // std::from_chars, and keeps the classification of errors off the fast path.
 #pragma once
 

@@ -63,7 +63,9 @@ std::vector<Eigen::Vector3d> blended_targets(const Motion& motion) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bench_kinematics read|fk|directions|ik FILE.bvh [--repeat N] [--threads N]\n");
+    std::fprintf(
+        stderr,
+        "usage: bench_kinematics read|fk|directions|ik FILE.bvh [--repeat N] [--threads N]\n");
     return 2;
   }
   const std::string job = argv[1];
@@ -85,22 +87,26 @@ int main(int argc, char** argv) {
       if (job == "fk") {
         sink += dancepro::motion::global_positions(motion).back().x();
       } else if (job == "directions") {
-        sink += dancepro::motion::rotations_from_directions(motion, canonical, directions).rotations.back().w();
+        sink += dancepro::motion::rotations_from_directions(motion, canonical, directions)
+                    .rotations.back()
+                    .w();
       } else if (job == "ik") {
         sink += dancepro::motion::jacobian_ik(motion, targets, {}, threads).rotations.back().w();
       } else if (job != "read") {
         std::fprintf(stderr, "unknown job '%s'\n", job.c_str());
         return 2;
       }
-      seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      seconds.push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
     std::sort(seconds.begin(), seconds.end());
     std::printf("%s: %d frames x %d joints, %d runs: min %.3f / median %.3f / max %.3f ms",
                 job.c_str(), motion.frames, motion.joint_count(), repeat, 1e3 * seconds.front(),
                 1e3 * seconds[seconds.size() / 2], 1e3 * seconds.back());
     if (job == "ik") {
-      std::printf(" (median %.1f us per frame, %d thread%s)", 1e6 * seconds[seconds.size() / 2] / motion.frames,
-                  threads, threads == 1 ? "" : "s");
+      std::printf(" (median %.1f us per frame, %d thread%s)",
+                  1e6 * seconds[seconds.size() / 2] / motion.frames, threads,
+                  threads == 1 ? "" : "s");
     }
     std::printf("  [%g]\n", sink);
   } catch (const std::exception& e) {

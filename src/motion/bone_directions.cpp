@@ -26,7 +26,8 @@ void check_lengths(const BoneLengths& lengths) {
 
 std::vector<Eigen::Vector3d> bone_directions(std::span<const Eigen::Vector3d> canonical_positions,
                                              const BoneLengths& lengths) {
-  const std::size_t frames = frames_of(canonical_positions, kCanonicalJointCount, "bone_directions");
+  const std::size_t frames =
+      frames_of(canonical_positions, kCanonicalJointCount, "bone_directions");
   check_lengths(lengths);
   std::vector<Eigen::Vector3d> directions(frames * kCanonicalBoneCount);
   for (std::size_t t = 0; t < frames; ++t) {
@@ -48,7 +49,8 @@ std::vector<Eigen::Vector3d> bone_directions(const Motion& motion, const Canonic
 
 std::vector<Eigen::Vector3d> positions_from_directions(std::span<const Eigen::Vector3d> directions,
                                                        const BoneLengths& lengths) {
-  const std::size_t frames = frames_of(directions, kCanonicalBoneCount, "positions_from_directions");
+  const std::size_t frames =
+      frames_of(directions, kCanonicalBoneCount, "positions_from_directions");
   std::vector<Eigen::Vector3d> positions(frames * kCanonicalJointCount);
   for (std::size_t t = 0; t < frames; ++t) {
     const Eigen::Vector3d* d = directions.data() + t * kCanonicalBoneCount;

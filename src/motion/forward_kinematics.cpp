@@ -1,11 +1,27 @@
 #include "dancepro/motion/forward_kinematics.hpp"
 
+#include <array>
 #include <cassert>
 
 #include "dancepro/motion/rotations.hpp"
 
 namespace dancepro::motion {
 namespace {
+
+// One frame's global transforms when the caller does not want them: on the stack for
+// skeletons of up to 64 joints, so that FK of a frame allocates nothing.
+template <typename T>
+class FrameStorage {
+ public:
+  explicit FrameStorage(int joints) {
+    if (joints > static_cast<int>(stack_.size())) heap_.resize(static_cast<std::size_t>(joints));
+  }
+  T* data() { return heap_.empty() ? stack_.data() : heap_.data(); }
+
+ private:
+  std::array<T, 64> stack_;
+  std::vector<T> heap_;
+};
 
 // All frames of `motion` into frames × joints positions; `root` gives p_0 of frame t.
 template <typename Root>
@@ -32,15 +48,8 @@ void forward_kinematics(const Skeleton& skeleton, std::span<const Eigen::Quatern
   const int n = skeleton.joint_count();
   assert(local.size() == static_cast<std::size_t>(n) && positions.size() == local.size());
   assert(global.empty() || global.size() == local.size());
-  // Global rotations live on the stack for the usual sizes; the output span when given.
-  constexpr int kStack = 64;
-  Eigen::Quaterniond stack[kStack];
-  std::vector<Eigen::Quaterniond> heap;
-  Eigen::Quaterniond* g = global.empty() ? stack : global.data();
-  if (global.empty() && n > kStack) {
-    heap.resize(static_cast<std::size_t>(n));
-    g = heap.data();
-  }
+  FrameStorage<Eigen::Quaterniond> storage(global.empty() ? n : 0);
+  Eigen::Quaterniond* g = global.empty() ? storage.data() : global.data();
   for (int j = 0; j < n; ++j) {
     const int parent = skeleton.parents[j];
     const Eigen::Quaterniond r = local[j].normalized();
@@ -60,14 +69,8 @@ void forward_kinematics_as_stored(const Skeleton& skeleton,
                                   std::span<Eigen::Vector3d> positions) {
   const int n = skeleton.joint_count();
   assert(local.size() == static_cast<std::size_t>(n) && positions.size() == local.size());
-  constexpr int kStack = 64;
-  Eigen::Matrix3d stack[kStack];
-  std::vector<Eigen::Matrix3d> heap;
-  Eigen::Matrix3d* g = stack;
-  if (n > kStack) {
-    heap.resize(static_cast<std::size_t>(n));
-    g = heap.data();
-  }
+  FrameStorage<Eigen::Matrix3d> storage(n);
+  Eigen::Matrix3d* g = storage.data();
   for (int j = 0; j < n; ++j) {
     const int parent = skeleton.parents[j];
     const Eigen::Matrix3d r = matrix_as_stored(local[j]);
@@ -94,7 +97,8 @@ std::vector<Eigen::Vector3d> rest_positions(const Skeleton& skeleton) {
   std::vector<Eigen::Vector3d> positions(static_cast<std::size_t>(skeleton.joint_count()));
   for (int j = 0; j < skeleton.joint_count(); ++j) {
     const int parent = skeleton.parents[j];
-    positions[j] = parent < 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(positions[parent] + skeleton.offsets[j]);
+    positions[j] = parent < 0 ? Eigen::Vector3d::Zero()
+                              : Eigen::Vector3d(positions[parent] + skeleton.offsets[j]);
   }
   return positions;
 }

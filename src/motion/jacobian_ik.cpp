@@ -107,13 +107,17 @@ void forward(IkWorkspace& w, const Eigen::Vector3d& root) {
     const double cy = std::cos(t.y()), sy = std::sin(t.y());
     const double cz = std::cos(t.z()), sz = std::sin(t.z());
     Eigen::Matrix3d local;  // R_z R_y R_x
+    // clang-format off
     local << cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx,
              sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx,
              -sy, cy * sx, cy * cx;
+    // clang-format on
     Eigen::Matrix3d axes;  // R_z R_y x̂, R_z ŷ, ẑ in the parent's frame
+    // clang-format off
     axes << cz * cy, -sz, 0,
-            sz * cy, cz, 0,
-            -sy, 0, 1;
+            sz * cy,  cz, 0,
+            -sy,       0, 1;
+    // clang-format on
     if (parent < 0) {
       w.global[j] = local;
       w.axes[j] = axes;
@@ -126,7 +130,11 @@ void forward(IkWorkspace& w, const Eigen::Vector3d& root) {
 
 Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& r) {
   Eigen::Matrix3d m;
-  m << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  // clang-format off
+  m <<     0, -r.z(),  r.y(),
+       r.z(),      0, -r.x(),
+      -r.y(),  r.x(),      0;
+  // clang-format on
   return m;
 }
 
@@ -139,7 +147,7 @@ void add_moved(SubtreeCost& parent, const SubtreeCost& child, const Eigen::Vecto
   parent.a += child.a;
   parent.b += child.b;
   parent.alpha += child.alpha;
-  if (r.isZero(0)) return;  // a zero-length bone (AIST++'s LHipJoint, Neck, …)
+  if (r.isZero(0)) return;                     // a zero-length bone (AIST++'s LHipJoint, Neck, …)
   const Eigen::Matrix3d st = cross_matrix(r);  // Sᵀ = [r]×
   const Eigen::Matrix3d st_c = st * child.c;
   const Eigen::Matrix3d b_s = -child.b * st;

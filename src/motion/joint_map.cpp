@@ -26,7 +26,8 @@ std::vector<std::string> names_of(const YAML::Node& value, const std::string& so
   } else if (value.IsSequence()) {
     for (const YAML::Node& item : value) {
       if (!item.IsScalar()) {
-        throw Error(source, line_of(item), "role '" + std::string(role) + "': expected a joint name");
+        throw Error(source, line_of(item),
+                    "role '" + std::string(role) + "': expected a joint name");
       }
       names.push_back(item.as<std::string>());
     }
@@ -44,7 +45,8 @@ void read_joints(const YAML::Node& joints, JointMap& map) {
   for (const auto& entry : joints) {
     const auto role = entry.first.as<std::string>();
     const int c = canonical_role_index(role);
-    if (c < 0) throw Error(map.source, line_of(entry.first), "unknown canonical role '" + role + "'");
+    if (c < 0)
+      throw Error(map.source, line_of(entry.first), "unknown canonical role '" + role + "'");
     if (seen[c]) throw Error(map.source, line_of(entry.first), "role '" + role + "' given twice");
     seen[c] = true;
     map.candidates[c] = names_of(entry.second, map.source, role);
@@ -198,7 +200,8 @@ CanonicalJoints resolve_canonical_joints(const JointMap& map, const Skeleton& sk
     throw Error(skeleton_source,
                 "canonical role '" + std::string(kCanonicalRoles[c]) + "' (joint " +
                     skeleton.names[match.joints[c]] + ") must descend from role '" +
-                    std::string(kCanonicalRoles[p]) + "' (joint " + skeleton.names[match.joints[p]] +
+                    std::string(kCanonicalRoles[p]) + "' (joint " +
+                    skeleton.names[match.joints[p]] +
                     ") with no other mapped joint between them (joint map " + map.source + ")");
   }
   return match.joints;

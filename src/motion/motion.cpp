@@ -27,7 +27,8 @@ std::vector<JointChannels> channel_layout(const BvhFile& bvh) {
   for (std::size_t j = 0; j < bvh.joints.size(); ++j) {
     for (const ChannelType channel : bvh.joints[j].channels) {
       auto& axes = is_rotation(channel) ? layout[j].rotation_axes : layout[j].position_axes;
-      auto& columns = is_rotation(channel) ? layout[j].rotation_columns : layout[j].position_columns;
+      auto& columns =
+          is_rotation(channel) ? layout[j].rotation_columns : layout[j].position_columns;
       axes.push_back(axis_of(channel));
       columns.push_back(column++);
     }
@@ -113,7 +114,8 @@ BvhFile bvh_from_motion(const Motion& motion, const BvhFile& layout) {
         } else if (t > 0) {
           // The second Euler solution would move the dropped angles: only turn by 2π.
           for (int a = 0; a < 3; ++a) {
-            angles[a] = previous[j][a] + std::remainder(angles[a] - previous[j][a], 2 * std::numbers::pi);
+            angles[a] =
+                previous[j][a] + std::remainder(angles[a] - previous[j][a], 2 * std::numbers::pi);
           }
         }
         previous[j] = angles;
@@ -121,8 +123,7 @@ BvhFile bvh_from_motion(const Motion& motion, const BvhFile& layout) {
           row[joint.rotation_columns[c]] = angles[static_cast<int>(c)] / kRadiansPerDegree;
         }
       }
-      const Eigen::Vector3d& position =
-          j == 0 ? motion.root_positions[t] : layout.joints[j].offset;
+      const Eigen::Vector3d& position = j == 0 ? motion.root_positions[t] : layout.joints[j].offset;
       for (std::size_t c = 0; c < joint.position_axes.size(); ++c) {
         row[joint.position_columns[c]] = position[joint.position_axes[c]];
       }

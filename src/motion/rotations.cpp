@@ -33,8 +33,8 @@ std::array<int, 3> euler_axes(EulerOrder order) {
 }
 
 std::optional<EulerOrder> euler_order_of_axes(int first, int second, int third) {
-  for (const EulerOrder order : {EulerOrder::XYZ, EulerOrder::XZY, EulerOrder::YXZ,
-                                 EulerOrder::YZX, EulerOrder::ZXY, EulerOrder::ZYX}) {
+  for (const EulerOrder order : {EulerOrder::XYZ, EulerOrder::XZY, EulerOrder::YXZ, EulerOrder::YZX,
+                                 EulerOrder::ZXY, EulerOrder::ZYX}) {
     if (euler_axes(order) == std::array<int, 3>{first, second, third}) return order;
   }
   return std::nullopt;
@@ -87,9 +87,11 @@ Eigen::Vector3d nearest_euler(const Eigen::Vector3d& angles, const Eigen::Vector
 Eigen::Matrix3d matrix_as_stored(const Eigen::Quaterniond& q) {
   const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
   Eigen::Matrix3d m;
+  // clang-format off
   m << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
        2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
        2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
+  // clang-format on
   return m;
 }
 

@@ -52,8 +52,8 @@ Plan make_plan(const Skeleton& skeleton, const CanonicalJoints& canonical) {
     if (canonical_children[kCanonicalParents[c]] > 1) {
       for (std::size_t i = chain.path.size() - 1; i-- > 0;) {
         if (children[chain.path[i]] != 1) continue;
-        plan.aims[chain.path[i]].push_back(
-            BoneChain{c, std::vector<int>(chain.path.begin() + static_cast<long>(i) + 1, chain.path.end())});
+        const auto rest = chain.path.begin() + static_cast<std::ptrdiff_t>(i) + 1;
+        plan.aims[chain.path[i]].push_back(BoneChain{c, std::vector<int>(rest, chain.path.end())});
         break;
       }
     }
@@ -74,22 +74,32 @@ Eigen::Quaterniond best_fit_rotation(std::span<const Eigen::Vector3d> u,
   return Eigen::Quaterniond(Eigen::Matrix3d(svd.matrixV() * d * svd.matrixU().transpose()));
 }
 
+// The per-frame arrays of the solve, allocated once per call.
+struct Scratch {
+  explicit Scratch(int joints)
+      : global(static_cast<std::size_t>(joints)), position(static_cast<std::size_t>(joints)) {}
+  std::vector<Eigen::Quaterniond> global;
+  std::vector<Eigen::Vector3d> position;               // FK with the root at the origin
+  std::vector<Eigen::Vector3d> from_joint, to_target;  // the aims of one joint
+};
+
 // One frame: `reference` and `out` are joint_count() local rotations, `targets` the 21 canonical
 // target positions relative to the hips.
 void solve_frame(const Skeleton& skeleton, const Plan& plan,
                  std::span<const Eigen::Quaterniond> reference,
                  std::span<const Eigen::Vector3d> targets, std::span<Eigen::Quaterniond> out,
-                 std::vector<Eigen::Quaterniond>& global, std::vector<Eigen::Vector3d>& position) {
-  std::vector<Eigen::Vector3d> from_joint, to_target;  // small; reused across aims
+                 Scratch& scratch) {
+  auto& [global, position, from_joint, to_target] = scratch;
   for (int j = 0; j < skeleton.joint_count(); ++j) {
     const int parent = skeleton.parents[j];
     const Eigen::Quaterniond parent_global =
         parent < 0 ? Eigen::Quaterniond::Identity() : global[parent];
-    position[j] = parent < 0 ? Eigen::Vector3d::Zero()
-                             : Eigen::Vector3d(position[parent] + parent_global * skeleton.offsets[j]);
+    position[j] = parent < 0
+                      ? Eigen::Vector3d::Zero()
+                      : Eigen::Vector3d(position[parent] + parent_global * skeleton.offsets[j]);
     Eigen::Quaterniond g = parent_global * reference[j].normalized();
     if (!plan.aims[j].empty()) {
-      // Where the hips are in this frame's FK (the root is at the origin): targets are hips-relative.
+      // Targets are relative to the hips, wherever this frame's FK put them.
       const Eigen::Vector3d& hips = position[plan.hips];
       from_joint.clear();
       to_target.clear();
@@ -131,15 +141,13 @@ Motion rotations_from_positions(const Motion& reference, const CanonicalJoints& 
   }
   const Plan plan = make_plan(reference.skeleton, canonical);
   Motion out = reference;
-  const auto joints = static_cast<std::size_t>(reference.joint_count());
-  std::vector<Eigen::Quaterniond> global(joints);
-  std::vector<Eigen::Vector3d> position(joints);
+  Scratch scratch(reference.joint_count());
   std::array<Eigen::Vector3d, kCanonicalJointCount> targets;
   for (int t = 0; t < reference.frames; ++t) {
-    const Eigen::Vector3d* p = canonical_positions.data() + static_cast<std::size_t>(t) * kCanonicalJointCount;
+    const Eigen::Vector3d* p =
+        canonical_positions.data() + static_cast<std::size_t>(t) * kCanonicalJointCount;
     for (int c = 0; c < kCanonicalJointCount; ++c) targets[c] = p[c] - p[0];
-    solve_frame(reference.skeleton, plan, reference.frame(t), targets, out.frame(t), global,
-                position);
+    solve_frame(reference.skeleton, plan, reference.frame(t), targets, out.frame(t), scratch);
   }
   return out;
 }
@@ -153,8 +161,8 @@ Motion rotations_from_directions(const Motion& reference, const CanonicalJoints&
   // Chain the directions into positions with the reference's bone lengths of the same frame:
   // where a bone spans skipped joints that have length (Mixamo's Spine1), its chord depends on
   // their rotations, which the result keeps from the reference; elsewhere this is ℓ.
-  const std::vector<Eigen::Vector3d> chords = select_canonical(
-      root_relative_positions(reference), reference.joint_count(), canonical);
+  const std::vector<Eigen::Vector3d> chords =
+      select_canonical(root_relative_positions(reference), reference.joint_count(), canonical);
   std::vector<Eigen::Vector3d> targets(chords.size());
   for (std::size_t t = 0; t < static_cast<std::size_t>(reference.frames); ++t) {
     const Eigen::Vector3d* chord = chords.data() + t * kCanonicalJointCount;
@@ -165,7 +173,8 @@ Motion rotations_from_directions(const Motion& reference, const CanonicalJoints&
       const int parent = kCanonicalParents[c];
       const double norm = d[c - 1].norm();
       const double length = (chord[c] - chord[parent]).norm();
-      p[c] = p[parent] + (norm > 0 ? Eigen::Vector3d(d[c - 1] * (length / norm)) : Eigen::Vector3d::Zero());
+      p[c] = p[parent];
+      if (norm > 0) p[c] += d[c - 1] * (length / norm);
     }
   }
   return rotations_from_positions(reference, canonical, targets);

@@ -43,7 +43,8 @@ TEST(BoneDirections, AmateurQuaternionsGiveNonUnitDirections) {
   // DESIGN §5.1: with the authors' unnormalised FK, bones of short quaternions shrink.
   Motion motion = test::first_frames(test::load_motion(test::first_shared_dance()), 1);
   motion.rotation(0, 19).coeffs() *= std::sqrt(0.5);  // LeftForeArm: moves the forearm bone (15)
-  const auto as_stored = bone_directions(motion, kAistppCanonicalJoints, QuaternionMatrix::AsStored);
+  const auto as_stored =
+      bone_directions(motion, kAistppCanonicalJoints, QuaternionMatrix::AsStored);
   const auto rigid = bone_directions(motion, kAistppCanonicalJoints);
   EXPECT_NEAR(rigid[15 - 1].norm(), 1.0, 1e-12);
   EXPECT_LT(as_stored[15 - 1].norm(), 0.999);

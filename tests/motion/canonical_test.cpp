@@ -18,7 +18,8 @@ TEST(Canonical, ParentsPrecedeTheirChildren) {
 }
 
 TEST(Canonical, RoleIndexFindsEachName) {
-  for (int c = 0; c < kCanonicalJointCount; ++c) EXPECT_EQ(canonical_role_index(kCanonicalRoles[c]), c);
+  for (int c = 0; c < kCanonicalJointCount; ++c)
+    EXPECT_EQ(canonical_role_index(kCanonicalRoles[c]), c);
   EXPECT_EQ(canonical_role_index("tail"), -1);
 }
 

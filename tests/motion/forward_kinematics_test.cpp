@@ -16,16 +16,16 @@ constexpr double kPi = std::numbers::pi;
 
 // Root → A (offset x̂) → B (offset 2ŷ).
 Skeleton chain() {
-  return test::make_skeleton({"Root", "A", "B"}, {-1, 0, 1},
-                             {Eigen::Vector3d(5, 5, 5), Eigen::Vector3d(1, 0, 0),
-                              Eigen::Vector3d(0, 2, 0)});
+  return test::make_skeleton(
+      {"Root", "A", "B"}, {-1, 0, 1},
+      {Eigen::Vector3d(5, 5, 5), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 2, 0)});
 }
 
 TEST(ForwardKinematics, ChainsOffsetsThroughParentRotations) {
   // Root turned 90° about z: A lands at root + ŷ. A turned 90° about x: B's offset 2ŷ becomes 2ẑ
   // in A's parent frame, then the root's z turn leaves ẑ alone.
-  const std::vector<Eigen::Quaterniond> local = {axis_rotation(2, kPi / 2), axis_rotation(0, kPi / 2),
-                                                 Eigen::Quaterniond::Identity()};
+  const std::vector<Eigen::Quaterniond> local = {
+      axis_rotation(2, kPi / 2), axis_rotation(0, kPi / 2), Eigen::Quaterniond::Identity()};
   std::vector<Eigen::Vector3d> positions(3);
   std::vector<Eigen::Quaterniond> global(3);
   forward_kinematics(chain(), local, Eigen::Vector3d(10, 0, 0), positions, global);
@@ -80,9 +80,11 @@ TEST(ForwardKinematics, AsStoredReproducesTheAuthorsNonRigidBones) {
   motion.root_positions = {Eigen::Vector3d::Zero()};
   const Eigen::Vector3d offset(0, 2, 0);
   const Eigen::Vector3d expected =
-      Eigen::Vector3d(1, 0, 0) + (0.3 * unit_q.toRotationMatrix() + 0.7 * Eigen::Matrix3d::Identity()) * offset;
+      Eigen::Vector3d(1, 0, 0) +
+      (0.3 * unit_q.toRotationMatrix() + 0.7 * Eigen::Matrix3d::Identity()) * offset;
   EXPECT_LT((global_positions(motion, QuaternionMatrix::AsStored)[2] - expected).norm(), 1e-14);
-  EXPECT_LT((global_positions(motion)[2] - (Eigen::Vector3d(1, 0, 0) + unit_q * offset)).norm(), 1e-14);
+  EXPECT_LT((global_positions(motion)[2] - (Eigen::Vector3d(1, 0, 0) + unit_q * offset)).norm(),
+            1e-14);
 }
 
 TEST(ForwardKinematics, RestPoseAddsTheOffsets) {

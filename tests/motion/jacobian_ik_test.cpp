@@ -56,9 +56,10 @@ void dense_authors_ik(const Skeleton& skeleton, std::span<const Eigen::Vector3d>
     std::vector<Eigen::Matrix3d> g(n);
     for (int j = 0; j < n; ++j) {
       const Eigen::Quaterniond u = q[j].normalized();
-      x[j] = {std::atan2(2 * (u.w() * u.x() + u.y() * u.z()), 1 - 2 * (u.x() * u.x() + u.y() * u.y())),
-              std::asin(std::clamp(2 * (u.w() * u.y() - u.z() * u.x()), -1.0, 1.0)),
-              std::atan2(2 * (u.w() * u.z() + u.x() * u.y()), 1 - 2 * (u.y() * u.y() + u.z() * u.z()))};
+      x[j] = {
+          std::atan2(2 * (u.w() * u.x() + u.y() * u.z()), 1 - 2 * (u.x() * u.x() + u.y() * u.y())),
+          std::asin(std::clamp(2 * (u.w() * u.y() - u.z() * u.x()), -1.0, 1.0)),
+          std::atan2(2 * (u.w() * u.z() + u.x() * u.y()), 1 - 2 * (u.y() * u.y() + u.z() * u.z()))};
       const int parent = skeleton.parents[j];
       const Eigen::Matrix3d r = q[j].toRotationMatrix();
       g[j] = parent < 0 ? r : Eigen::Matrix3d(g[parent] * r);
@@ -68,13 +69,17 @@ void dense_authors_ik(const Skeleton& skeleton, std::span<const Eigen::Vector3d>
     for (int j = 0; j < n; ++j) {
       const int parent = skeleton.parents[j];
       const Eigen::Matrix3d gp = parent < 0 ? Eigen::Matrix3d::Identity() : g[parent];
-      const Eigen::Matrix3d rz = Eigen::AngleAxisd(x[j].z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      const Eigen::Matrix3d ry = Eigen::AngleAxisd(x[j].y(), Eigen::Vector3d::UnitY()).toRotationMatrix();
+      const Eigen::Matrix3d rz =
+          Eigen::AngleAxisd(x[j].z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      const Eigen::Matrix3d ry =
+          Eigen::AngleAxisd(x[j].y(), Eigen::Vector3d::UnitY()).toRotationMatrix();
       const Eigen::Vector3d axes[3] = {gp * rz * ry * Eigen::Vector3d::UnitX(),
-                                       gp * rz * Eigen::Vector3d::UnitY(), gp * Eigen::Vector3d::UnitZ()};
+                                       gp * rz * Eigen::Vector3d::UnitY(),
+                                       gp * Eigen::Vector3d::UnitZ()};
       for (int k = 0; k < n; ++k) {
         if (!is_strict_descendant(k, j)) continue;
-        for (int a = 0; a < 3; ++a) jacobian.block<3, 1>(3 * k, 3 * j + a) = axes[a].cross(p[k] - p[j]);
+        for (int a = 0; a < 3; ++a)
+          jacobian.block<3, 1>(3 * k, 3 * j + a) = axes[a].cross(p[k] - p[j]);
       }
     }
     Eigen::VectorXd error(3 * n);
@@ -114,7 +119,8 @@ TEST(JacobianIk, EqualsTheAuthorsDenseSolveSignIncluded) {
     jacobian_ik_frame(motion.skeleton, targets, motion.root_positions[t], fast);
     dense_authors_ik(motion.skeleton, targets, motion.root_positions[t], dense, 20, 4.0);
     for (int j = 0; j < n; ++j) {
-      EXPECT_LT((fast[j].coeffs() - dense[j].coeffs()).norm(), 1e-9) << "frame " << t << " joint " << j;
+      EXPECT_LT((fast[j].coeffs() - dense[j].coeffs()).norm(), 1e-9)
+          << "frame " << t << " joint " << j;
     }
   }
 }
@@ -134,21 +140,25 @@ TEST(JacobianIk, ReproducesTheAuthorsAmateurDances) {
   double worst_angle = 0, worst_position = 0;
   for (const auto& item : manifest["items"]) {
     SCOPED_TRACE(item["name"].get<std::string>());
-    const Motion professional = test::load_motion(
-        test::shared_dir() / "data/amateur_val" / item["professional_bvh"].get<std::string>());
+    const Motion professional = test::load_motion(test::shared_dir() / "data/amateur_val" /
+                                                  item["professional_bvh"].get<std::string>());
     const Motion amateur = test::load_motion(amateur_dir / item["bvh"].get<std::string>());
     const auto positions = global_positions(professional);
     const auto& weights = item["keypoint_weights"];
     const int n = professional.joint_count();
-    for (const auto& [t, key] : {std::pair{0, std::size_t{0}},
-                                 std::pair{professional.frames - 1, weights.size() - 1}}) {
+    for (const auto& [t, key] :
+         {std::pair{0, std::size_t{0}}, std::pair{professional.frames - 1, weights.size() - 1}}) {
       const auto s = weights[key].get<std::vector<double>>();
-      const auto targets = blended_targets(professional.skeleton, std::span(positions).subspan(t * n, n), s);
-      std::vector<Eigen::Quaterniond> ours(professional.frame(t).begin(), professional.frame(t).end());
+      const auto targets =
+          blended_targets(professional.skeleton, std::span(positions).subspan(t * n, n), s);
+      std::vector<Eigen::Quaterniond> ours(professional.frame(t).begin(),
+                                           professional.frame(t).end());
       jacobian_ik_frame(professional.skeleton, targets, professional.root_positions[t], ours);
       std::vector<Eigen::Vector3d> our_positions(n), their_positions(n);
-      forward_kinematics(professional.skeleton, ours, professional.root_positions[t], our_positions);
-      forward_kinematics(amateur.skeleton, amateur.frame(t), amateur.root_positions[t], their_positions);
+      forward_kinematics(professional.skeleton, ours, professional.root_positions[t],
+                         our_positions);
+      forward_kinematics(amateur.skeleton, amateur.frame(t), amateur.root_positions[t],
+                         their_positions);
       for (int j = 0; j < n; ++j) {
         worst_angle = std::max(worst_angle, test::rotation_angle(ours[j], amateur.rotation(t, j)));
       }
@@ -209,7 +219,8 @@ TEST(JacobianIk, ZeroIterationsChangeNothing) {
 TEST(JacobianIk, ResultDoesNotDependOnTheThreadCount) {
   const Motion motion = test::first_frames(test::load_motion(test::first_shared_dance()), 30);
   std::vector<Eigen::Vector3d> targets = global_positions(motion);
-  for (std::size_t i = 0; i < targets.size(); ++i) targets[i].y() += 0.01 * static_cast<double>(i % 7);
+  for (std::size_t i = 0; i < targets.size(); ++i)
+    targets[i].y() += 0.01 * static_cast<double>(i % 7);
   const Motion one = jacobian_ik(motion, targets, {}, 1);
   const Motion three = jacobian_ik(motion, targets, {}, 3);
   EXPECT_EQ(one.rotations, three.rotations);

@@ -9,12 +9,14 @@
 namespace dancepro::motion {
 namespace {
 
-// A skeleton of the given (name, parent name) pairs, unit offsets.
-Skeleton tree(const std::vector<std::pair<std::string, std::string>>& joints) {
+// A skeleton from "Name<Parent" entries (the root without '<'), unit offsets.
+Skeleton tree(const std::vector<std::string>& joints) {
   Skeleton skeleton;
-  for (const auto& [name, parent] : joints) {
-    skeleton.names.push_back(name);
-    skeleton.parents.push_back(parent.empty() ? -1 : skeleton.find(parent));
+  for (const std::string& entry : joints) {
+    const auto bar = entry.find('<');
+    skeleton.names.push_back(entry.substr(0, bar));
+    skeleton.parents.push_back(bar == std::string::npos ? -1
+                                                        : skeleton.find(entry.substr(bar + 1)));
     skeleton.offsets.emplace_back(0, 1, 0);
   }
   return skeleton;
@@ -22,42 +24,57 @@ Skeleton tree(const std::vector<std::pair<std::string, std::string>>& joints) {
 
 // The 31-joint CMU mocap BVH hierarchy (cgspeed conversions).
 Skeleton cmu_skeleton() {
-  return tree({{"Hips", ""}, {"LHipJoint", "Hips"}, {"LeftUpLeg", "LHipJoint"},
-               {"LeftLeg", "LeftUpLeg"}, {"LeftFoot", "LeftLeg"}, {"LeftToeBase", "LeftFoot"},
-               {"RHipJoint", "Hips"}, {"RightUpLeg", "RHipJoint"}, {"RightLeg", "RightUpLeg"},
-               {"RightFoot", "RightLeg"}, {"RightToeBase", "RightFoot"}, {"LowerBack", "Hips"},
-               {"Spine", "LowerBack"}, {"Spine1", "Spine"}, {"Neck", "Spine1"},
-               {"Neck1", "Neck"}, {"Head", "Neck1"}, {"LeftShoulder", "Spine1"},
-               {"LeftArm", "LeftShoulder"}, {"LeftForeArm", "LeftArm"},
-               {"LeftHand", "LeftForeArm"}, {"LeftFingerBase", "LeftHand"},
-               {"LeftHandIndex1", "LeftFingerBase"}, {"LThumb", "LeftHand"},
-               {"RightShoulder", "Spine1"}, {"RightArm", "RightShoulder"},
-               {"RightForeArm", "RightArm"}, {"RightHand", "RightForeArm"},
-               {"RightFingerBase", "RightHand"}, {"RightHandIndex1", "RightFingerBase"},
-               {"RThumb", "RightHand"}});
+  return tree({"Hips",
+               "LHipJoint<Hips",
+               "LeftUpLeg<LHipJoint",
+               "LeftLeg<LeftUpLeg",
+               "LeftFoot<LeftLeg",
+               "LeftToeBase<LeftFoot",
+               "RHipJoint<Hips",
+               "RightUpLeg<RHipJoint",
+               "RightLeg<RightUpLeg",
+               "RightFoot<RightLeg",
+               "RightToeBase<RightFoot",
+               "LowerBack<Hips",
+               "Spine<LowerBack",
+               "Spine1<Spine",
+               "Neck<Spine1",
+               "Neck1<Neck",
+               "Head<Neck1",
+               "LeftShoulder<Spine1",
+               "LeftArm<LeftShoulder",
+               "LeftForeArm<LeftArm",
+               "LeftHand<LeftForeArm",
+               "LeftFingerBase<LeftHand",
+               "LeftHandIndex1<LeftFingerBase",
+               "LThumb<LeftHand",
+               "RightShoulder<Spine1",
+               "RightArm<RightShoulder",
+               "RightForeArm<RightArm",
+               "RightHand<RightForeArm",
+               "RightFingerBase<RightHand",
+               "RightHandIndex1<RightFingerBase",
+               "RThumb<RightHand"});
 }
 
-// Mixamo's rig with its namespace, fingers trimmed to the index.
+// Mixamo's rig under the namespace `ns`, fingers trimmed to the index.
 Skeleton mixamo_skeleton(const std::string& ns) {
-  std::vector<std::pair<std::string, std::string>> joints = {
-      {"Hips", ""}, {"Spine", "Hips"}, {"Spine1", "Spine"}, {"Spine2", "Spine1"},
-      {"Neck", "Spine2"}, {"Head", "Neck"}, {"HeadTop_End", "Head"}};
+  std::vector<std::string> joints = {
+      "Hips",        "Spine<Hips", "Spine1<Spine",    "Spine2<Spine1",
+      "Neck<Spine2", "Head<Neck",  "HeadTop_End<Head"};
   for (const std::string side : {"Left", "Right"}) {
-    for (const auto& [name, parent] : std::vector<std::pair<std::string, std::string>>{
-             {"Shoulder", "Spine2"}, {"Arm", side + "Shoulder"}, {"ForeArm", side + "Arm"},
-             {"Hand", side + "ForeArm"}, {"HandIndex1", side + "Hand"},
-             {"HandIndex2", side + "HandIndex1"}}) {
-      joints.emplace_back(side + name, parent);
-    }
-    for (const auto& [name, parent] : std::vector<std::pair<std::string, std::string>>{
-             {"UpLeg", "Hips"}, {"Leg", side + "UpLeg"}, {"Foot", side + "Leg"},
-             {"ToeBase", side + "Foot"}, {"Toe_End", side + "ToeBase"}}) {
-      joints.emplace_back(side + name, parent);
+    for (const std::string entry :
+         {"Shoulder<Spine2", "Arm<@Shoulder", "ForeArm<@Arm", "Hand<@ForeArm", "HandIndex1<@Hand",
+          "HandIndex2<@HandIndex1", "UpLeg<Hips", "Leg<@UpLeg", "Foot<@Leg", "ToeBase<@Foot",
+          "Toe_End<@ToeBase"}) {
+      std::string named = side + entry;
+      if (const auto at = named.find('@'); at != std::string::npos) named.replace(at, 1, side);
+      joints.push_back(named);
     }
   }
-  for (auto& [name, parent] : joints) {
-    name = ns + name;
-    if (!parent.empty()) parent = ns + parent;
+  for (std::string& entry : joints) {
+    entry.insert(0, ns);
+    if (const auto bar = entry.find('<'); bar != std::string::npos) entry.insert(bar + 1, ns);
   }
   return tree(joints);
 }
@@ -65,13 +82,12 @@ Skeleton mixamo_skeleton(const std::string& ns) {
 // SMPL's 24 joints in its own order, under the smplx package's names.
 Skeleton smpl_skeleton() {
   const std::vector<std::string> names = {
-      "pelvis",      "left_hip",       "right_hip",     "spine1",      "left_knee",
-      "right_knee",  "spine2",         "left_ankle",    "right_ankle", "spine3",
-      "left_foot",   "right_foot",     "neck",          "left_collar", "right_collar",
-      "head",        "left_shoulder",  "right_shoulder", "left_elbow", "right_elbow",
-      "left_wrist",  "right_wrist",    "left_hand",     "right_hand"};
-  const std::vector<int> parents = {-1, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8,
-                                    9, 9, 9, 12, 13, 14, 16, 17, 18, 19, 20, 21};
+      "pelvis",     "left_hip",    "right_hip",    "spine1",      "left_knee",     "right_knee",
+      "spine2",     "left_ankle",  "right_ankle",  "spine3",      "left_foot",     "right_foot",
+      "neck",       "left_collar", "right_collar", "head",        "left_shoulder", "right_shoulder",
+      "left_elbow", "right_elbow", "left_wrist",   "right_wrist", "left_hand",     "right_hand"};
+  const std::vector<int> parents = {-1, 0, 0, 0,  1,  2,  3,  4,  5,  6,  7,  8,
+                                    9,  9, 9, 12, 13, 14, 16, 17, 18, 19, 20, 21};
   std::vector<Eigen::Vector3d> offsets(24, Eigen::Vector3d(0, 1, 0));
   return test::make_skeleton(names, parents, offsets);
 }
@@ -114,10 +130,10 @@ TEST(JointMap, Smpl24PresetAcceptsTheSmplxSpelling) {
   const Skeleton skeleton = smpl_skeleton();
   const CanonicalJoints joints = resolve_canonical_joints(load_joint_map("smpl24"), skeleton);
   const std::vector<std::string> expected = {
-      "pelvis", "left_hip", "left_knee", "left_ankle", "left_foot", "right_hip", "right_knee",
-      "right_ankle", "right_foot", "spine1", "spine3", "neck", "head", "left_shoulder",
-      "left_elbow", "left_wrist", "left_hand", "right_shoulder", "right_elbow", "right_wrist",
-      "right_hand"};
+      "pelvis",      "left_hip",      "left_knee",  "left_ankle", "left_foot", "right_hip",
+      "right_knee",  "right_ankle",   "right_foot", "spine1",     "spine3",    "neck",
+      "head",        "left_shoulder", "left_elbow", "left_wrist", "left_hand", "right_shoulder",
+      "right_elbow", "right_wrist",   "right_hand"};
   for (int c = 0; c < kCanonicalJointCount; ++c) EXPECT_EQ(skeleton.names[joints[c]], expected[c]);
 }
 
@@ -152,7 +168,8 @@ TEST(JointMap, AJointOutsideItsCanonicalParentIsMisplaced) {
   std::string yaml = "joints:\n";
   for (int c = 0; c < kCanonicalJointCount; ++c) {
     const std::string name = load_joint_map("cmu").candidates[c][0];
-    yaml += "  " + std::string(kCanonicalRoles[c]) + ": " + (c == 11 ? "LeftShoulder" : name) + "\n";
+    yaml +=
+        "  " + std::string(kCanonicalRoles[c]) + ": " + (c == 11 ? "LeftShoulder" : name) + "\n";
   }
   const JointMap map = parse_joint_map(yaml, "bent.yaml");
   const JointMapMatch match = match_joint_map(map, cmu_skeleton());
@@ -161,10 +178,11 @@ TEST(JointMap, AJointOutsideItsCanonicalParentIsMisplaced) {
 }
 
 TEST(JointMap, DetectFindsThePresetOfEachFamily) {
-  EXPECT_EQ(detect_joint_map(skeleton_from_bvh(read_bvh(test::first_shared_dance())))->name, "aistpp");
+  EXPECT_EQ(detect_joint_map(skeleton_from_bvh(read_bvh(test::first_shared_dance())))->name,
+            "aistpp");
   EXPECT_EQ(detect_joint_map(mixamo_skeleton("mixamorig:"))->name, "mixamo");
   EXPECT_EQ(detect_joint_map(smpl_skeleton())->name, "smpl24");
-  EXPECT_FALSE(detect_joint_map(tree({{"Root", ""}, {"Tail", "Root"}})).has_value());
+  EXPECT_FALSE(detect_joint_map(tree({"Root", "Tail<Root"})).has_value());
 }
 
 TEST(JointMap, ParseAcceptsOneNameOrAList) {
@@ -200,9 +218,11 @@ TEST(JointMap, ParseRejectsUnknownRolesAndKeysWithTheirLine) {
 }
 
 TEST(JointMap, ParseRejectsMissingRepeatedAndEmptyRoles) {
-  EXPECT_NE(parse_error("joints:\n  hips: Hips\n").message().find("lacks canonical role 'left_up_leg'"),
-            std::string::npos);
-  EXPECT_EQ(parse_error("joints:\n  hips: Hips\n  hips: Root\n").message(), "role 'hips' given twice");
+  EXPECT_NE(
+      parse_error("joints:\n  hips: Hips\n").message().find("lacks canonical role 'left_up_leg'"),
+      std::string::npos);
+  EXPECT_EQ(parse_error("joints:\n  hips: Hips\n  hips: Root\n").message(),
+            "role 'hips' given twice");
   EXPECT_EQ(parse_error("joints:\n  hips: []\n").line(), 2);
   EXPECT_EQ(parse_error("joints: [a, b]\n").message(), "'joints' must be a map of roles");
   EXPECT_EQ(parse_error("joints:\n  hips: [Hips\n").file(), "m.yaml");  // YAML syntax

@@ -21,8 +21,7 @@ namespace dancepro::test {
 // The 40 shared val/test dances (DESIGN §3.1), sorted.
 inline std::vector<std::filesystem::path> shared_dance_paths() {
   std::vector<std::filesystem::path> paths;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(shared_dir() / "data/aistpp/bvh")) {
+  for (const auto& entry : std::filesystem::directory_iterator(shared_dir() / "data/aistpp/bvh")) {
     if (entry.path().extension() == ".bvh") paths.push_back(entry.path());
   }
   std::sort(paths.begin(), paths.end());

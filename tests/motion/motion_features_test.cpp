@@ -41,7 +41,8 @@ TEST(MotionFeatures, HandDerivedSequence) {
 
 TEST(MotionFeatures, EachHalfPeaksAtOneOnASharedDance) {
   const Motion motion = test::load_motion(test::first_shared_dance());
-  const auto f = motion_features(select_canonical(global_positions(motion), 27, kAistppCanonicalJoints));
+  const auto f =
+      motion_features(select_canonical(global_positions(motion), 27, kAistppCanonicalJoints));
   double max_v = 0, max_a = 0;
   for (std::size_t i = 0; i < f.size(); i += 2) {
     EXPECT_GE(f[i], 0);

@@ -19,7 +19,8 @@ constexpr double kDegree = std::numbers::pi / 180;
 // joint with one rotation channel. Two frames.
 const char* const kMixedChannels =
     "HIERARCHY\n"
-    "ROOT Root\n{\n  OFFSET 1 2 3\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+    "ROOT Root\n{\n  OFFSET 1 2 3\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation "
+    "Xrotation\n"
     "  JOINT Mid\n  {\n    OFFSET 0 1 0\n"
     "    CHANNELS 6 Xposition Yposition Zposition Xrotation Zrotation Yrotation\n"
     "    JOINT Tip\n    {\n      OFFSET 0 2 0\n      CHANNELS 1 Yrotation\n"
@@ -54,8 +55,8 @@ TEST(MotionFromBvh, RootTrackAndRateComeFromTheFile) {
 
 TEST(MotionFromBvh, AnyChannelOrderIsTheProductInFileOrder) {
   const Motion motion = motion_from_bvh(parse_bvh(kMixedChannels));
-  const Eigen::Quaterniond mid = quaternion_from_euler(
-      Eigen::Vector3d(10, 20, 30) * kDegree, EulerOrder::XZY);
+  const Eigen::Quaterniond mid =
+      quaternion_from_euler(Eigen::Vector3d(10, 20, 30) * kDegree, EulerOrder::XZY);
   EXPECT_LT((motion.rotation(0, 1).coeffs() - mid.coeffs()).norm(), 1e-14);
   const Eigen::Quaterniond tip = axis_rotation(1, 45 * kDegree);
   EXPECT_LT((motion.rotation(0, 2).coeffs() - tip.coeffs()).norm(), 1e-14);

@@ -19,7 +19,8 @@ TEST(Resample, HalvingTheRateKeepsEveryOtherFrame) {
   EXPECT_EQ(half.fps, 60);
   ASSERT_EQ(half.frames, 51);
   for (int i = 0; i < half.frames; ++i) {
-    EXPECT_TRUE(std::equal(half.frame(i).begin(), half.frame(i).end(), motion.frame(2 * i).begin()));
+    EXPECT_TRUE(
+        std::equal(half.frame(i).begin(), half.frame(i).end(), motion.frame(2 * i).begin()));
     EXPECT_EQ(half.root_positions[i], motion.root_positions[2 * i]);
   }
 }

@@ -32,7 +32,8 @@ TEST(RotationsFromDirections, ReproducesEverySharedDanceFromAnyReference) {
     SCOPED_TRACE(path.filename().string());
     const Motion motion = test::load_motion(path);
     const auto directions = bone_directions(motion, kAistppCanonicalJoints);
-    const Motion rebuilt = rotations_from_directions(flattened(motion), kAistppCanonicalJoints, directions);
+    const Motion rebuilt =
+        rotations_from_directions(flattened(motion), kAistppCanonicalJoints, directions);
     EXPECT_LT(test::max_distance(global_positions(rebuilt), global_positions(motion)), 1e-9);
   }
 }
@@ -58,7 +59,8 @@ TEST(RotationsFromDirections, KeepsTheReferenceTwistOfASingleChildJoint) {
   // whichever it is.
   const Motion source = test::first_frames(test::load_motion(test::first_shared_dance()), 60);
   Motion twisted = source;
-  const Eigen::AngleAxisd twist(0.7, source.skeleton.offsets[20].normalized());  // LeftHand's offset
+  const Eigen::AngleAxisd twist(0.7,
+                                source.skeleton.offsets[20].normalized());  // LeftHand's offset
   for (int t = 0; t < twisted.frames; ++t) {
     twisted.rotation(t, 19) = twisted.rotation(t, 19) * twist;
     twisted.rotation(t, 20) = twist.inverse() * twisted.rotation(t, 20);
@@ -66,7 +68,8 @@ TEST(RotationsFromDirections, KeepsTheReferenceTwistOfASingleChildJoint) {
   ASSERT_LT(test::max_distance(global_positions(twisted), global_positions(source)), 1e-12);
   const auto directions = bone_directions(source, kAistppCanonicalJoints);
   for (const Motion* reference : {&source, static_cast<const Motion*>(&twisted)}) {
-    const Motion rebuilt = rotations_from_directions(*reference, kAistppCanonicalJoints, directions);
+    const Motion rebuilt =
+        rotations_from_directions(*reference, kAistppCanonicalJoints, directions);
     for (int t = 0; t < rebuilt.frames; ++t) {
       for (int j = 0; j < rebuilt.joint_count(); ++j) {
         EXPECT_LT(test::rotation_angle(rebuilt.rotation(t, j), reference->rotation(t, j)), 1e-9)
@@ -88,7 +91,8 @@ TEST(RotationsFromDirections, JointsThatAimNothingKeepTheReference) {
       EXPECT_LT(test::rotation_angle(rebuilt.rotation(t, j), reference.rotation(t, j)), 1e-12);
     }
   }
-  EXPECT_LT(test::max_distance(root_relative_positions(rebuilt), root_relative_positions(source)), 1e-9);
+  EXPECT_LT(test::max_distance(root_relative_positions(rebuilt), root_relative_positions(source)),
+            1e-9);
   EXPECT_EQ(rebuilt.root_positions, reference.root_positions);
 }
 
@@ -119,8 +123,8 @@ TEST(RotationsFromDirections, WorksWhereSkippedJointsHaveLength) {
   // source's, the canonical joints come back exactly, whatever the rest of the reference is.
   std::vector<std::string> names = {"Hips", "Spine", "Spine1", "Spine2", "Neck", "Head"};
   std::vector<int> parents = {-1, 0, 1, 2, 3, 4};
-  std::vector<Eigen::Vector3d> offsets = {{0, 0, 0}, {0, 1, 0.1}, {0, 1.1, 0}, {0, 1.2, -0.1},
-                                          {0, 1.5, 0}, {0, 1, 0.2}};
+  std::vector<Eigen::Vector3d> offsets = {{0, 0, 0},      {0, 1, 0.1}, {0, 1.1, 0},
+                                          {0, 1.2, -0.1}, {0, 1.5, 0}, {0, 1, 0.2}};
   for (const std::string side : {"Left", "Right"}) {
     const double x = side == "Left" ? 1 : -1;
     const int spine2 = 3;
@@ -153,8 +157,10 @@ TEST(RotationsFromDirections, WorksWhereSkippedJointsHaveLength) {
   }
   const Motion rebuilt =
       rotations_from_directions(reference, canonical, bone_directions(source, canonical));
-  const auto want = select_canonical(root_relative_positions(source), skeleton.joint_count(), canonical);
-  const auto got = select_canonical(root_relative_positions(rebuilt), skeleton.joint_count(), canonical);
+  const auto want =
+      select_canonical(root_relative_positions(source), skeleton.joint_count(), canonical);
+  const auto got =
+      select_canonical(root_relative_positions(rebuilt), skeleton.joint_count(), canonical);
   EXPECT_LT(test::max_distance(got, want), 1e-9);
 }
 

@@ -66,8 +66,9 @@ TEST(Rotations, EulerFromQuaternionNormalisesFirst) {
   const Eigen::Quaterniond q = quaternion_from_euler({0.5, 0.25, -2.0}, EulerOrder::ZYX);
   Eigen::Quaterniond scaled = q;
   scaled.coeffs() *= 0.3;
-  EXPECT_LT((euler_from_quaternion(scaled, EulerOrder::ZYX) - Eigen::Vector3d(0.5, 0.25, -2.0)).norm(),
-            1e-12);
+  EXPECT_LT(
+      (euler_from_quaternion(scaled, EulerOrder::ZYX) - Eigen::Vector3d(0.5, 0.25, -2.0)).norm(),
+      1e-12);
 }
 
 TEST(Rotations, NearestEulerContinuesAcrossTheWrap) {

@@ -13,11 +13,12 @@ TEST(Skeleton, FromBvhKeepsTheAistppHierarchy) {
   const Skeleton skeleton = skeleton_from_bvh(read_bvh(test::first_shared_dance()));
   // DESIGN §4.1.
   const std::vector<std::string> names = {
-      "Hips",     "LHipJoint",    "LeftUpLeg",   "LeftLeg",      "LeftFoot",     "LeftToeBase",
-      "RHipJoint", "RightUpLeg",  "RightLeg",    "RightFoot",    "RightToeBase", "LowerBack",
-      "Spine",    "Spine1",       "Neck",        "Neck1",        "Head",         "LeftShoulder",
-      "LeftArm",  "LeftForeArm",  "LeftHand",    "LeftHandIndex1", "RightShoulder", "RightArm",
-      "RightForeArm", "RightHand", "RightHandIndex1"};
+      "Hips",         "LHipJoint",      "LeftUpLeg",     "LeftLeg",  "LeftFoot",
+      "LeftToeBase",  "RHipJoint",      "RightUpLeg",    "RightLeg", "RightFoot",
+      "RightToeBase", "LowerBack",      "Spine",         "Spine1",   "Neck",
+      "Neck1",        "Head",           "LeftShoulder",  "LeftArm",  "LeftForeArm",
+      "LeftHand",     "LeftHandIndex1", "RightShoulder", "RightArm", "RightForeArm",
+      "RightHand",    "RightHandIndex1"};
   const std::vector<int> parents = {-1, 0,  1,  2,  3,  4,  0,  6,  7,  8,  9,  0,  11, 12,
                                     13, 14, 15, 13, 17, 18, 19, 20, 13, 22, 23, 24, 25};
   EXPECT_EQ(skeleton.names, names);

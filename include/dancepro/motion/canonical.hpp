@@ -25,6 +25,7 @@ inline constexpr int kCanonicalBoneCount = kCanonicalJointCount - 1;
 // except `neck` (AIST++ "Neck1", the mid-neck joint above the zero-length "Neck") and the toes
 // and hand tips (AIST++ "LeftToeBase", "LeftHandIndex1"). `left_arm` is the shoulder joint, so
 // bone 13 (spine1 → left_arm) is the clavicle, bone 14 (left_arm → left_fore_arm) the upper arm.
+// clang-format off
 inline constexpr std::array<std::string_view, kCanonicalJointCount> kCanonicalRoles = {
     "hips",
     "left_up_leg",  "left_leg",       "left_foot",  "left_toe",
@@ -32,6 +33,7 @@ inline constexpr std::array<std::string_view, kCanonicalJointCount> kCanonicalRo
     "spine",        "spine1",         "neck",       "head",
     "left_arm",     "left_fore_arm",  "left_hand",  "left_hand_index",
     "right_arm",    "right_fore_arm", "right_hand", "right_hand_index"};
+// clang-format on
 
 // Parent of each canonical joint, in canonical numbering (DESIGN §5.1; −1 for the hips).
 inline constexpr std::array<int, kCanonicalJointCount> kCanonicalParents = {

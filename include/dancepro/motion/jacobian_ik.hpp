@@ -34,7 +34,7 @@
 namespace dancepro::motion {
 
 struct JacobianIkSettings {
-  int iterations = 20;   // the augmentation's setting (inference post-processing uses 50)
+  int iterations = 20;  // the augmentation's setting (inference post-processing uses 50)
   double damping = 4.0;
 };
 

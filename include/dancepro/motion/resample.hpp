@@ -8,8 +8,8 @@
 // 0 is the first input frame and no output frame lies past the last one. Rates that divide
 // evenly copy frames exactly (120 → 60 keeps every second frame; 60 → 120 → 60 is the
 // identity); a ratio within 1e-4 of n or 1/n counts as even, since BVH files print the frame
-// time rounded (Frame Time 0.016667 is 59.9988 fps, which resamples to 60 by copying). Going down there is no low-pass filter: mocap at 120 fps has no content that
-// aliases at 60.
+// time rounded (Frame Time 0.016667 is 59.9988 fps, which resamples to 60 by copying). Going down
+// there is no low-pass filter: mocap at 120 fps has no content that aliases at 60.
 #pragma once
 
 #include "dancepro/motion/motion.hpp"

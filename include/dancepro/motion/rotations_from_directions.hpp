@@ -43,9 +43,9 @@ namespace dancepro::motion {
 // `directions`: reference.frames × 20 bone directions (bone_directions.hpp layout); their
 // lengths do not matter: each is scaled to the length of its bone in the reference's frame (ℓ
 // of canonical_bone_lengths, unless the bone spans skipped joints with length, such as
-// Mixamo's Spine1, whose rotation the reference gives). Returns `reference` with new rotations (unit, each in the hemisphere of
-// the reference's); root positions, fps and skeleton unchanged. Throws dancepro::Error when the
-// frame counts differ.
+// Mixamo's Spine1, whose rotation the reference gives). Returns `reference` with new rotations
+// (unit, each in the hemisphere of the reference's); root positions, fps and skeleton unchanged.
+// Throws dancepro::Error when the frame counts differ.
 Motion rotations_from_directions(const Motion& reference, const CanonicalJoints& canonical,
                                  std::span<const Eigen::Vector3d> directions);
 

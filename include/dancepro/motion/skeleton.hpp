@@ -14,8 +14,8 @@ struct BvhFile;
 
 struct Skeleton {
   std::vector<std::string> names;
-  std::vector<int> parents;               // -1 for the root
-  std::vector<Eigen::Vector3d> offsets;   // rest offset from the parent (file units)
+  std::vector<int> parents;              // -1 for the root
+  std::vector<Eigen::Vector3d> offsets;  // rest offset from the parent (file units)
 
   int joint_count() const { return static_cast<int>(names.size()); }
   // Index of the joint called `name`, or -1.

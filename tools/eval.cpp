@@ -3,7 +3,7 @@
 //   eval --manifest FILE [--amateur-dir DIR] [--json OUT] [--per-dance]
 //        [--pose-space root-centred|global] [--joints 20|21] [--pool dances|frames]
 //        [--legacy-ee] [--norm reference|union|none] [--no-fid-g] [--fid-g-joints YAML]
-//        [--joint-map PRESET|YAML]
+//        [--joint-map PRESET|YAML] [--no-beat-align] [--ba-variant bailando|aist]
 // (Evaluating an enhanced output needs the learned model and comes with `enhance`.)
 #include <CLI/CLI.hpp>
 
@@ -11,6 +11,7 @@
 #include <map>
 #include <string>
 
+#include "dancepro/audio/decode.hpp"
 #include "dancepro/eval/amateur_manifest.hpp"
 #include "dancepro/eval/dance_set.hpp"
 #include "dancepro/eval/untouched_input.hpp"
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   bool per_dance = false;
   bool legacy_ee = false;
   bool no_fid_g = false;
+  bool no_beat_align = false;
   int joints = 20;
   UntouchedInputOptions options;
   app.add_option("--manifest", manifest_path,
@@ -55,6 +57,11 @@ int main(int argc, char** argv) {
           {"union", FeatureNormalisation::Union},
           {"none", FeatureNormalisation::None}}));
   app.add_flag("--no-fid-g", no_fid_g, "skip FID_g");
+  app.add_flag("--no-beat-align", no_beat_align,
+               "skip the Beat Align Score (which decodes each song; off in a build without a decoder)");
+  app.add_option("--ba-variant", options.beat_align, "Beat Align Score definition (DESIGN §6.6)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, BeatAlignVariant>{
+          {"bailando", BeatAlignVariant::Bailando}, {"aist", BeatAlignVariant::Aist}}));
   app.add_option("--joint-map", joint_map,
                  "joint map of the dances' skeleton: a preset (aistpp, cmu, mixamo, smpl24) or a YAML "
                  "file (default: the first preset that fits)");
@@ -71,7 +78,9 @@ int main(int argc, char** argv) {
     if (!smpl_roles_path.empty()) options.smpl_roles = read_smpl_roles(smpl_roles_path);
 
     const AmateurManifest manifest = read_amateur_manifest(manifest_path, amateur_dir);
-    const UntouchedInputMetrics metrics = evaluate_untouched_input(load_dance_set(manifest, joint_map), options);
+    const DanceSetOptions set_options{.joint_map = joint_map,
+                                      .music_beats = !no_beat_align && dancepro::audio::have_decoder()};
+    const UntouchedInputMetrics metrics = evaluate_untouched_input(load_dance_set(manifest, set_options), options);
     if (!json_path.empty())
       dancepro::io::write_file_atomically(json_path, format_untouched_input_json(manifest, metrics, options));
     std::fputs(format_untouched_input_table(manifest, metrics, options, per_dance).c_str(), stdout);

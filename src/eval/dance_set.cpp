@@ -3,6 +3,9 @@
 #include <map>
 #include <optional>
 
+#include "dancepro/audio/decode.hpp"
+#include "dancepro/audio/feature_preset.hpp"
+#include "dancepro/audio/music_features.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/npy.hpp"
 #include "dancepro/motion/bvh.hpp"
@@ -49,9 +52,22 @@ std::vector<Eigen::Vector3d> root_centred(const DancePositions& dance) {
   return positions;
 }
 
-DanceSet load_dance_set(const AmateurManifest& manifest, const std::string& joint_map) {
+std::vector<int> song_beat_frames(const std::filesystem::path& song, double fps) {
+  audio::FeaturePreset preset = audio::exact_preset();
+  preset.fps = fps;
+  audio::validate_preset(preset);
+  const audio::Audio samples = audio::to_preset_rate(audio::decode_audio(song, {.quiet = true}), preset);
+  const audio::BeatTrack beats =
+      audio::preset_beats(audio::preset_onset(audio::preset_db(audio::preset_mel(samples, preset), preset), preset), preset);
+  return {beats.beat_frames.begin(), beats.beat_frames.end()};
+}
+
+DanceSet load_dance_set(const AmateurManifest& manifest, const DanceSetOptions& options) {
   if (manifest.dances.empty()) throw Error(manifest.file.string(), "no dances");
+  const std::string& joint_map = options.joint_map;
   DanceSet set;
+  set.has_music_beats = options.music_beats;
+  std::map<std::filesystem::path, std::vector<int>> song_beats;
   std::optional<motion::JointMap> map;
   std::map<std::filesystem::path, std::size_t> professional_index;
   for (const AmateurDance& item : manifest.dances) {
@@ -78,6 +94,13 @@ DanceSet load_dance_set(const AmateurManifest& manifest, const std::string& join
     if (static_cast<std::int64_t>(amateur.gt_index.size()) != item.frames)
       throw Error(item.gt_index.string(), std::to_string(amateur.gt_index.size()) +
                                               " music frames, but the dance has " + std::to_string(item.frames));
+    if (options.music_beats) {
+      if (item.song_file.empty()) throw Error(manifest.file.string(), item.name + ": no song_file for the music beats");
+      auto song = song_beats.find(item.song_file);
+      if (song == song_beats.end())
+        song = song_beats.emplace(item.song_file, song_beat_frames(item.song_file, item.fps)).first;
+      amateur.music_beats = song->second;
+    }
     set.amateurs.push_back(std::move(amateur));
   }
   set.joint_map = map->name;

@@ -46,6 +46,11 @@ double dance_pose_error(const DancePositions& amateur, const DancePositions& pro
   return pose_error(root_centred(amateur), root_centred(professional), joint_count, joints);
 }
 
+double dance_beat_align(const DancePositions& dance, std::span<const int> music_beats, BeatAlignVariant variant) {
+  const std::vector<int> beats = motion_beats(dance.global, dance.skeleton.joint_count(), dance.canonical, variant);
+  return beat_align_score(music_beats, beats, static_cast<int>(dance.frames), variant);
+}
+
 }  // namespace
 
 UntouchedInputMetrics evaluate_untouched_input(const DanceSet& set, const UntouchedInputOptions& options) {
@@ -56,6 +61,8 @@ UntouchedInputMetrics evaluate_untouched_input(const DanceSet& set, const Untouc
   std::vector<std::int64_t> frames;
   std::vector<double> time_errors;
   std::vector<double> pose_errors;
+  std::vector<double> beat_aligns;
+  std::vector<double> professional_beat_aligns;
   std::vector<DanceFeatures> amateur_features;
   for (const AmateurDanceData& amateur : set.amateurs) {
     const DancePositions& dance = amateur.positions;
@@ -63,7 +70,14 @@ UntouchedInputMetrics evaluate_untouched_input(const DanceSet& set, const Untouc
     metrics.name = dance.name;
     metrics.frames = dance.frames;
     metrics.time_error = time_error(identity_alignment(dance.frames), amateur.gt_index);
-    metrics.pose_error = dance_pose_error(dance, set.professionals.at(amateur.professional), options);
+    const DancePositions& professional = set.professionals.at(amateur.professional);
+    metrics.pose_error = dance_pose_error(dance, professional, options);
+    if (set.has_music_beats) {
+      metrics.beat_align = dance_beat_align(dance, amateur.music_beats, options.beat_align);
+      metrics.professional_beat_align = dance_beat_align(professional, amateur.music_beats, options.beat_align);
+      beat_aligns.push_back(metrics.beat_align);
+      professional_beat_aligns.push_back(metrics.professional_beat_align);
+    }
     frames.push_back(metrics.frames);
     time_errors.push_back(metrics.time_error);
     pose_errors.push_back(metrics.pose_error);
@@ -78,6 +92,10 @@ UntouchedInputMetrics evaluate_untouched_input(const DanceSet& set, const Untouc
   result.time_error_spread = summarize(time_errors);
   result.pose_error = pool(pose_errors, frames, options.pooling);
   result.pose_error_spread = summarize(pose_errors);
+  if (set.has_music_beats) {
+    result.beat_align = summarize(beat_aligns).mean;
+    result.professional_beat_align = summarize(professional_beat_aligns).mean;
+  }
   result.reference_count = set.professionals.size();
   result.joint_map = set.joint_map;
 

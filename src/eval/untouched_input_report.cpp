@@ -31,7 +31,10 @@ std::string spread_row(const std::string& label, double value, const Summary& s)
 std::string fid_text(double value, const std::vector<int>& unscalable) {
   if (unscalable.empty()) return line("%9.4f", value);
   std::string dims;
-  for (const int d : unscalable) dims += (dims.empty() ? "" : ",") + std::to_string(d);
+  for (const int d : unscalable) {
+    if (!dims.empty()) dims += ',';
+    dims += std::to_string(d);
+  }
   return line("ill-defined (%.3g): dimension(s) %s constant in the reference set; try --norm union", value,
               dims.c_str());
 }
@@ -58,6 +61,8 @@ std::string option_name(FeatureNormalisation normalisation) {
   return "reference";
 }
 
+std::string option_name(BeatAlignVariant variant) { return variant == BeatAlignVariant::Aist ? "aist" : "bailando"; }
+
 std::string format_untouched_input_table(const AmateurManifest& manifest, const UntouchedInputMetrics& metrics,
                                          const UntouchedInputOptions& options, bool per_dance) {
   std::string out;
@@ -66,10 +71,10 @@ std::string format_untouched_input_table(const AmateurManifest& manifest, const 
               metrics.reference_count);
   out += "alignment: identity (amateur frame j at music frame j); poses at the same frame index\n\n";
   if (per_dance) {
-    out += line("%-46s %9s %9s %9s\n", "dance", "frames", "TE", "PE");
+    out += line("%-46s %9s %9s %9s %9s %9s\n", "dance", "frames", "TE", "PE", "BAS", "BAS pro");
     for (const DanceMetrics& d : metrics.dances)
-      out += line("%-46s %9lld %9.4f %9.4f\n", d.name.c_str(), static_cast<long long>(d.frames), d.time_error,
-                  d.pose_error);
+      out += line("%-46s %9lld %9.4f %9.4f %9.4f %9.4f\n", d.name.c_str(), static_cast<long long>(d.frames),
+                  d.time_error, d.pose_error, d.beat_align, d.professional_beat_align);
     out += "\n";
   }
   out += line("%-46s %9s %9s %9s %9s\n", "metric", "value", "min", "median", "max");
@@ -84,6 +89,10 @@ std::string format_untouched_input_table(const AmateurManifest& manifest, const 
     out += line("%-46s %s\n",
                 ("FID_g (32-dim, " + line("%.4f", metrics.smpl_metres_per_unit) + " m/unit, " + norm + ")").c_str(),
                 fid_text(metrics.fid_g, metrics.fid_g_unscalable).c_str());
+  if (std::isfinite(metrics.beat_align))
+    out += line("%-46s %9.4f  (professional %.4f)\n",
+                ("BeatAlign (" + option_name(options.beat_align) + ", sigma 3 frames)").c_str(), metrics.beat_align,
+                metrics.professional_beat_align);
   out += "(TE/PE value: mean over " + std::string(options.pooling == Pooling::Frames ? "frames" : "dances") +
          "; min/median/max over dances; PE in skeleton units)\n";
   return out;
@@ -96,7 +105,12 @@ std::string format_untouched_input_json(const AmateurManifest& manifest, const U
     smpl[std::string(kSmplJointNames[i])] = options.smpl_roles.role[i];
   json dances = json::array();
   for (const DanceMetrics& d : metrics.dances)
-    dances.push_back({{"name", d.name}, {"frames", d.frames}, {"time_error", d.time_error}, {"pose_error", d.pose_error}});
+    dances.push_back({{"name", d.name},
+                      {"frames", d.frames},
+                      {"time_error", d.time_error},
+                      {"pose_error", d.pose_error},
+                      {"beat_align", number_or_null(d.beat_align)},
+                      {"professional_beat_align", number_or_null(d.professional_beat_align)}});
 
   const json report = {
       {"manifest", manifest.file.string()},
@@ -113,7 +127,9 @@ std::string format_untouched_input_json(const AmateurManifest& manifest, const U
         {"fid_norm", option_name(options.fid_normalisation)},
         {"fid_reference", "the distinct professional dances of the manifest"},
         {"fid_g", options.geometric},
-        {"fid_g_joints", smpl}}},
+        {"fid_g_joints", smpl},
+        {"beat_align", option_name(options.beat_align)},
+        {"music_beats", "exact preset"}}},
       {"metrics",
        {{"time_error", summary_json(metrics.time_error, metrics.time_error_spread)},
         {"pose_error", summary_json(metrics.pose_error, metrics.pose_error_spread)},
@@ -122,6 +138,8 @@ std::string format_untouched_input_json(const AmateurManifest& manifest, const U
         {"fid_g", number_or_null(metrics.fid_g)},
         {"fid_g_unscalable_dimensions", metrics.fid_g_unscalable},
         {"fid_g_metres_per_unit", number_or_null(metrics.smpl_metres_per_unit)},
+        {"beat_align", number_or_null(metrics.beat_align)},
+        {"professional_beat_align", number_or_null(metrics.professional_beat_align)},
         {"dances", metrics.dances.size()},
         {"references", metrics.reference_count}}},
       {"dances", dances}};

@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include "amateur_val.hpp"
+#include "dancepro/audio/decode.hpp"
 #include "dancepro/io/error.hpp"
+#include "dancepro/io/npy.hpp"
 #include "dancepro/motion/bvh.hpp"
 #include "dancepro/motion/forward_kinematics.hpp"
 #include "dancepro/motion/motion.hpp"
+#include "support/test_paths.hpp"
 
 namespace dancepro::eval {
 namespace {
@@ -47,8 +50,34 @@ TEST(DanceSet, RootCentredPositionsAreTheMotionModulesRootRelativeOnes) {
 }
 
 TEST(DanceSet, UsesTheNamedJointMap) {
-  EXPECT_EQ(load_dance_set(first_dances(2), "aistpp").joint_map, "aistpp");
-  EXPECT_THROW(load_dance_set(first_dances(2), "no_such_map"), Error);
+  DanceSetOptions options;
+  options.joint_map = "aistpp";
+  EXPECT_EQ(load_dance_set(first_dances(2), options).joint_map, "aistpp");
+  options.joint_map = "no_such_map";
+  EXPECT_THROW(load_dance_set(first_dances(2), options), Error);
+}
+
+TEST(DanceSet, SongBeatsAreTheGoldenBeatsOfTheExactPreset) {
+  if (!audio::have_decoder()) GTEST_SKIP() << "built without an audio decoder";
+  const auto song = dancepro::test::shared_dir() / "data" / "aistpp" / "music" / "mBR0.mp3";
+  const auto golden = io::read_npy(dancepro::test::shared_dir() / "golden" / "audio" / "mBR0.exact.beats.npy");
+  const std::vector<std::int64_t> expected = golden.to<std::int64_t>();
+  const std::vector<int> beats = song_beat_frames(song, 60);
+  EXPECT_EQ(std::vector<std::int64_t>(beats.begin(), beats.end()), expected);
+}
+
+TEST(DanceSet, LoadsTheBeatsOfEachDancesSongOnRequest) {
+  if (!audio::have_decoder()) GTEST_SKIP() << "built without an audio decoder";
+  // Items 4 and 5 both dance to mBR0: its beats are tracked once and given to both.
+  AmateurManifest m = first_dances(6);
+  m.dances.erase(m.dances.begin(), m.dances.begin() + 4);
+  DanceSetOptions options;
+  options.music_beats = true;
+  const DanceSet set = load_dance_set(m, options);
+  EXPECT_TRUE(set.has_music_beats);
+  EXPECT_EQ(set.amateurs[0].music_beats, song_beat_frames(m.dances[0].song_file, 60));
+  EXPECT_EQ(set.amateurs[1].music_beats, set.amateurs[0].music_beats);
+  EXPECT_FALSE(load_dance_set(m).has_music_beats);
 }
 
 TEST(DanceSet, RejectsAFrameCountThatDisagreesWithTheManifest) {

@@ -12,7 +12,13 @@
 namespace dancepro::eval {
 namespace {
 
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+// Built by appending: GCC 12's -Wrestrict misfires on "'" + std::string (GCC bug 105329).
+std::string quoted(const std::filesystem::path& path) {
+  std::string text(1, '\'');
+  text += path.string();
+  text += '\'';
+  return text;
+}
 
 std::string eval_command(const std::string& arguments) {
   return quoted(dancepro::test::tool_path("eval")) + " --manifest " +
@@ -23,7 +29,7 @@ std::string eval_command(const std::string& arguments) {
 TEST(EvalTool, PrintsAndWritesTheUntouchedInputMetricsOfAmateurVal) {
   const auto json_path = dancepro::test::output_dir("eval") / "report.json";
   std::string output;
-  ASSERT_EQ(dancepro::test::run_command(eval_command("--no-fid-g --json " + quoted(json_path)), &output), 0) << output;
+  ASSERT_EQ(dancepro::test::run_command(eval_command("--no-fid-g --no-beat-align --json " + quoted(json_path)), &output), 0) << output;
   EXPECT_NE(output.find("80 amateur dances"), std::string::npos) << output;
   EXPECT_NE(output.find("23.6345"), std::string::npos) << output;  // TimeError
   EXPECT_NE(output.find("3.3153"), std::string::npos) << output;   // PoseError, root-centred, 20 joints
@@ -39,7 +45,7 @@ TEST(EvalTool, PrintsAndWritesTheUntouchedInputMetricsOfAmateurVal) {
 TEST(EvalTool, OptionsSelectTheVariants) {
   std::string output;
   ASSERT_EQ(dancepro::test::run_command(
-                eval_command("--no-fid-g --pose-space global --joints 21 --norm union --per-dance"), &output),
+                eval_command("--no-fid-g --no-beat-align --pose-space global --joints 21 --norm union --per-dance"), &output),
             0)
       << output;
   EXPECT_NE(output.find("PoseError (global, 21 joints)"), std::string::npos) << output;

@@ -6,6 +6,7 @@
 
 
 #include "amateur_val.hpp"
+#include "dancepro/audio/decode.hpp"
 #include "dancepro/io/error.hpp"
 
 namespace dancepro::eval {
@@ -137,6 +138,30 @@ TEST(UntouchedInput, FidGFlagsRelationsThatNoProfessionalShows) {
   EXPECT_TRUE(u.fid_g_unscalable.empty());
   EXPECT_GT(u.fid_g, 0.0);
   EXPECT_LT(u.fid_g, 100.0);
+}
+
+TEST(UntouchedInput, ProfessionalsAlignBetterWithTheBeatsThanTheirAmateurCopies) {
+  if (!audio::have_decoder()) GTEST_SKIP() << "built without an audio decoder";
+  // The amateurs are the professionals time-warped by up to ±50 frames between key points
+  // (DESIGN §5.3), so their speed minima drift off the music's beats. The professional value is
+  // the AIST++ ground-truth scale of the literature (Bailando reports 0.24 on SMPL joints).
+  AmateurManifest manifest = read_amateur_manifest(test::amateur_val_folder() / "manifest.json", test::amateur_val_bvh_dir());
+  DanceSetOptions set_options;
+  set_options.music_beats = true;
+  const DanceSet set = load_dance_set(manifest, set_options);
+  for (const auto variant : {BeatAlignVariant::Bailando, BeatAlignVariant::Aist}) {
+    UntouchedInputOptions options = without_fid_g();
+    options.beat_align = variant;
+    const UntouchedInputMetrics m = evaluate_untouched_input(set, options);
+    EXPECT_GT(m.professional_beat_align, m.beat_align + 0.03);
+    EXPECT_GT(m.beat_align, 0.1);
+    EXPECT_LT(m.professional_beat_align, 0.3);
+    for (const DanceMetrics& d : m.dances) {
+      EXPECT_GE(d.beat_align, 0.0);
+      EXPECT_LE(d.beat_align, 1.0);
+    }
+  }
+  EXPECT_TRUE(std::isnan(evaluate_untouched_input(amateur_val(), without_fid_g()).beat_align));
 }
 
 TEST(UntouchedInput, NeedsTwoDancesOnEachSideForFid) {

@@ -36,19 +36,34 @@ struct AmateurDanceData {
   DancePositions positions;
   std::vector<double> gt_index;  // amateur frame per music frame (one per frame)
   std::size_t professional = 0;  // index into DanceSet::professionals
+  std::vector<int> music_beats;  // beat frames of its song (empty unless loaded)
 };
 
 struct DanceSet {
   std::string joint_map;                    // name of the joint map that found the canonical joints
   std::vector<AmateurDanceData> amateurs;   // in manifest order
   std::vector<DancePositions> professionals;  // distinct, in order of first mention
+  bool has_music_beats = false;             // AmateurDanceData::music_beats were loaded
 };
 
-// Reads every amateur and professional BVH and gt_index of `manifest`. `joint_map`: a preset
-// name ("aistpp", "cmu", …) or a YAML path (motion/joint_map.hpp); empty: the first preset that
-// fits the first dance. Throws dancepro::Error naming the file on unreadable files, frame counts
-// that disagree with the manifest, a skeleton the map does not fit, or an amateur whose joints
-// differ from its professional's.
-DanceSet load_dance_set(const AmateurManifest& manifest, const std::string& joint_map = "");
+struct DanceSetOptions {
+  // A joint-map preset name ("aistpp", "cmu", …) or a YAML path (motion/joint_map.hpp); empty:
+  // the first preset that fits the first dance.
+  std::string joint_map;
+  // Also decode each distinct song (the manifest's song_file) and track its beats, for the Beat
+  // Align Score. Needs a build with an audio decoder (audio::have_decoder()).
+  bool music_beats = false;
+};
+
+// Reads every amateur and professional BVH and gt_index of `manifest` (and songs, on request).
+// Throws dancepro::Error naming the file on unreadable files, frame counts that disagree with the
+// manifest, a skeleton the map does not fit, an amateur whose joints differ from its
+// professional's, or a missing song_file when music beats are asked for.
+DanceSet load_dance_set(const AmateurManifest& manifest, const DanceSetOptions& options = {});
+
+// The beat frames of a whole song at `fps` frames per second, from the audio module's beat
+// tracker with the `exact` preset (DESIGN §6.6, §6.7: hop = sample_rate / fps, so music frame t
+// is motion frame t).
+std::vector<int> song_beat_frames(const std::filesystem::path& song, double fps);
 
 }  // namespace dancepro::eval

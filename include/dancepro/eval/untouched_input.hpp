@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "dancepro/eval/beat_align.hpp"
 #include "dancepro/eval/dance_set.hpp"
 #include "dancepro/eval/frechet_distance.hpp"
 #include "dancepro/eval/kinetic_features.hpp"
@@ -36,6 +37,9 @@ struct UntouchedInputOptions {
   FeatureNormalisation fid_normalisation = FeatureNormalisation::Reference;  // §6.7 `--norm`
   bool geometric = true;  // also FID_g
   SmplRoles smpl_roles = default_smpl_roles();  // FID_g joints
+  // Beat Align Score (when the set has music beats), over the 21 canonical joints' global
+  // positions; §6.7 `--ba-variant`.
+  BeatAlignVariant beat_align = BeatAlignVariant::Bailando;
 };
 
 struct DanceMetrics {
@@ -43,6 +47,10 @@ struct DanceMetrics {
   std::int64_t frames = 0;
   double time_error = 0;  // frames
   double pose_error = 0;  // skeleton units
+  // Beat Align Score of the amateur and of its professional against the song's beats; NaN
+  // without music beats.
+  double beat_align = std::numeric_limits<double>::quiet_NaN();
+  double professional_beat_align = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct UntouchedInputMetrics {
@@ -51,6 +59,10 @@ struct UntouchedInputMetrics {
   Summary time_error_spread;         // over dances
   double pose_error = 0;
   Summary pose_error_spread;
+  // Means over dances of DanceMetrics::beat_align and professional_beat_align (NaN without
+  // music beats): the professional value is what timing-faithful dancing scores on these songs.
+  double beat_align = std::numeric_limits<double>::quiet_NaN();
+  double professional_beat_align = std::numeric_limits<double>::quiet_NaN();
   double fid_k = 0;  // the amateur dances vs DanceSet::professionals
   double fid_g = std::numeric_limits<double>::quiet_NaN();  // NaN unless options.geometric
   // Feature dimensions that make the FID meaningless (frechet_distance.hpp,

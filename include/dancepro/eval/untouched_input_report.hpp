@@ -12,6 +12,7 @@ namespace dancepro::eval {
 std::string option_name(PoseSpace space);
 std::string option_name(Pooling pooling);
 std::string option_name(FeatureNormalisation normalisation);
+std::string option_name(BeatAlignVariant variant);
 
 // The summary table; with `per_dance`, one line per dance first.
 std::string format_untouched_input_table(const AmateurManifest& manifest, const UntouchedInputMetrics& metrics,

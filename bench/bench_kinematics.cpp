@@ -11,12 +11,13 @@
 //   ik            the authors' Jacobian IK, 20 iterations, damping 4, against the targets of
 //                 the augmentation's position blend with fixed weights (DESIGN §5.3 steps 5–6)
 //
-// Prints min / median / max of the job's own time over the repeats, and for `ik` the time per
-// frame.
+// Prints min / median / max of the job's own wall and CPU time over the repeats (the CPU time
+// is what a shared machine does not distort), and for `ik` the same per frame.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <string>
 #include <vector>
@@ -61,54 +62,72 @@ std::vector<Eigen::Vector3d> blended_targets(const Motion& motion) {
 
 }  // namespace
 
+double process_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// "min a / median b / max c" of `values` × `scale`.
+std::string spread(std::vector<double> values, double scale) {
+  std::sort(values.begin(), values.end());
+  char text[96];
+  std::snprintf(text, sizeof text, "min %.3f / median %.3f / max %.3f", scale * values.front(),
+                scale * values[values.size() / 2], scale * values.back());
+  return text;
+}
+
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(
-        stderr,
-        "usage: bench_kinematics read|fk|directions|ik FILE.bvh [--repeat N] [--threads N]\n");
+    std::fprintf(stderr,
+                 "usage: bench_kinematics read|fk|directions|ik FILE.bvh [--repeat N] "
+                 "[--threads N]\n");
     return 2;
   }
   const std::string job = argv[1];
   int repeat = 1, threads = 1;
   for (int i = 3; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
-    if (flag == "--repeat") repeat = std::atoi(argv[i + 1]);
+    if (flag == "--repeat") repeat = std::max(1, std::atoi(argv[i + 1]));
     if (flag == "--threads") threads = std::atoi(argv[i + 1]);
   }
+  if (job != "read" && job != "fk" && job != "directions" && job != "ik") {
+    std::fprintf(stderr, "unknown job '%s'\n", job.c_str());
+    return 2;
+  }
+  namespace motion = dancepro::motion;
   try {
-    const Motion motion = dancepro::motion::motion_from_bvh(dancepro::motion::read_bvh(argv[2]));
-    const auto& canonical = dancepro::motion::kAistppCanonicalJoints;
-    const auto directions = dancepro::motion::bone_directions(motion, canonical);
-    const auto targets = job == "ik" ? blended_targets(motion) : std::vector<Eigen::Vector3d>{};
-    double sink = 0;
-    std::vector<double> seconds;
+    const Motion dance = motion::motion_from_bvh(motion::read_bvh(argv[2]));
+    const auto& canonical = motion::kAistppCanonicalJoints;
+    const auto directions = job == "directions" ? motion::bone_directions(dance, canonical)
+                                                : std::vector<Eigen::Vector3d>{};
+    const auto targets = job == "ik" ? blended_targets(dance) : std::vector<Eigen::Vector3d>{};
+    double sink = 0;  // keeps the results alive
+    std::vector<double> wall, cpu;
     for (int r = 0; r < repeat; ++r) {
       const auto start = std::chrono::steady_clock::now();
+      const double cpu_start = process_cpu_seconds();
       if (job == "fk") {
-        sink += dancepro::motion::global_positions(motion).back().x();
+        sink += motion::global_positions(dance).back().x();
       } else if (job == "directions") {
-        sink += dancepro::motion::rotations_from_directions(motion, canonical, directions)
-                    .rotations.back()
-                    .w();
+        sink += motion::rotations_from_directions(dance, canonical, directions).rotations[0].w();
       } else if (job == "ik") {
-        sink += dancepro::motion::jacobian_ik(motion, targets, {}, threads).rotations.back().w();
-      } else if (job != "read") {
-        std::fprintf(stderr, "unknown job '%s'\n", job.c_str());
-        return 2;
+        sink += motion::jacobian_ik(dance, targets, {}, threads).rotations[0].w();
       }
-      seconds.push_back(
+      cpu.push_back(process_cpu_seconds() - cpu_start);
+      wall.push_back(
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
-    std::sort(seconds.begin(), seconds.end());
-    std::printf("%s: %d frames x %d joints, %d runs: min %.3f / median %.3f / max %.3f ms",
-                job.c_str(), motion.frames, motion.joint_count(), repeat, 1e3 * seconds.front(),
-                1e3 * seconds[seconds.size() / 2], 1e3 * seconds.back());
+    std::printf("%s: %d frames x %d joints, %d runs, %d thread(s)\n", job.c_str(), dance.frames,
+                dance.joint_count(), repeat, threads);
+    std::printf("  wall ms: %s\n  cpu ms:  %s\n", spread(wall, 1e3).c_str(),
+                spread(cpu, 1e3).c_str());
     if (job == "ik") {
-      std::printf(" (median %.1f us per frame, %d thread%s)",
-                  1e6 * seconds[seconds.size() / 2] / motion.frames, threads,
-                  threads == 1 ? "" : "s");
+      std::printf("  wall us per frame: %s\n  cpu us per frame:  %s\n",
+                  spread(wall, 1e6 / dance.frames).c_str(),
+                  spread(cpu, 1e6 / dance.frames).c_str());
     }
-    std::printf("  [%g]\n", sink);
+    std::printf("  (checksum %g)\n", sink);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

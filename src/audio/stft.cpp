@@ -1,5 +1,6 @@
 #include "dancepro/audio/stft.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>

@@ -30,7 +30,7 @@ TEST_P(BeatGolden, FromTheSongTheBeatsMatchLibrosaWithinAFrame) {
   const auto& exact = c.json["exact"];
   const FeaturePreset preset = exact_preset();
   const BeatTrack beats = preset_beats(
-      preset_onset(preset_db(preset_mel(test::golden_input(c), preset), preset), preset), preset);
+      preset_onset(test::golden_input_db(c, preset), preset), preset);
   EXPECT_NEAR(beats.tempo_bpm, exact["tempo_bpm"].get<double>(), 1.0);
   const std::vector<std::int64_t> golden = test::read_golden_frames(exact["arrays"]["beats"]["file"]);
   std::size_t matched = 0;

@@ -30,7 +30,7 @@ TEST_P(NormGolden, OfficialPresetMatchesLibrosaWithinTheDbTolerance) {
   DANCEPRO_REQUIRE_DECODER();
   const test::GoldenCase c = test::golden_case(GetParam());
   const FeaturePreset preset = official_preset();
-  const Spectrogram db = preset_db(preset_mel(test::golden_input(c), preset), preset);
+  const Spectrogram db = test::golden_input_db(c, preset);
   const Spectrogram norm = normalize_clip(db);
   const auto& official = c.json["official"];
   // 0.01 dB in the normalised units: divided by the clip's dB range (80 dB here).

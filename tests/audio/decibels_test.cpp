@@ -32,7 +32,7 @@ TEST_P(DbGolden, ExactPresetPowerToDbMatchesLibrosa) {
   DANCEPRO_REQUIRE_DECODER();
   const test::GoldenCase c = test::golden_case(GetParam());
   const FeaturePreset preset = exact_preset();
-  const Spectrogram db = preset_db(preset_mel(test::golden_input(c), preset), preset);
+  const Spectrogram db = test::golden_input_db(c, preset);
   const auto& exact = c.json["exact"];
   EXPECT_NEAR(db.maxCoeff(), exact["db_max"].get<double>(), kDbTolerance);
   EXPECT_NEAR(db.minCoeff(), exact["db_min"].get<double>(), kDbTolerance);
@@ -47,7 +47,7 @@ TEST_P(DbGolden, OfficialPresetAmplitudeToDbOfThePowerMelMatchesLibrosa) {
   DANCEPRO_REQUIRE_DECODER();
   const test::GoldenCase c = test::golden_case(GetParam());
   const FeaturePreset preset = official_preset();
-  const Spectrogram db = preset_db(preset_mel(test::golden_input(c), preset), preset);
+  const Spectrogram db = test::golden_input_db(c, preset);
   const auto& official = c.json["official"];
   ASSERT_EQ(db.cols(), official["n_frames"].get<Eigen::Index>());
   EXPECT_NEAR(db.maxCoeff(), official["stats"]["max"].get<double>(), kDbTolerance);

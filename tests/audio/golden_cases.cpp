@@ -3,6 +3,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "dancepro/audio/music_features.hpp"
 #include "dancepro/io/npy.hpp"
 #include "support/test_paths.hpp"
 
@@ -49,6 +50,10 @@ Audio golden_input(const GoldenCase& c) {
     throw std::runtime_error(c.name + ": decoded fewer samples than the case uses");
   audio.samples = std::vector<float>(audio.samples.begin() + c.begin, audio.samples.begin() + c.end);
   return audio;
+}
+
+Spectrogram golden_input_db(const GoldenCase& c, const FeaturePreset& preset) {
+  return preset_db(preset_mel(golden_input(c), preset), preset);
 }
 
 Spectrogram read_golden_matrix(const std::string& file) {

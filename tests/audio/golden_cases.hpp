@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dancepro/audio/decode.hpp"
+#include "dancepro/audio/feature_preset.hpp"
 #include "dancepro/audio/spectrogram.hpp"
 
 namespace dancepro::audio::test {
@@ -36,6 +37,8 @@ GoldenCase golden_case(const std::string& name);
 
 // The decoded file cut to [begin, end), as the generator used it.
 Audio golden_input(const GoldenCase& c);
+// That input's whole-song dB under `preset` (mel, then the preset's dB scale).
+Spectrogram golden_input_db(const GoldenCase& c, const FeaturePreset& preset);
 
 // A stored (80, F) float32 array as an 80 × F Spectrogram, and a 1-D array as a vector.
 Spectrogram read_golden_matrix(const std::string& file);

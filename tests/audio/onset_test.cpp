@@ -39,7 +39,7 @@ TEST_P(OnsetGolden, ExactPresetMatchesLibrosaToOnePartInAThousand) {
   const test::GoldenCase c = test::golden_case(GetParam());
   const FeaturePreset preset = exact_preset();
   const std::vector<float> onset =
-      preset_onset(preset_db(preset_mel(test::golden_input(c), preset), preset), preset);
+      preset_onset(test::golden_input_db(c, preset), preset);
   const std::vector<float> golden = test::read_golden_vector(c.json["exact"]["arrays"]["onset"]["file"]);
   ASSERT_EQ(onset.size(), golden.size());
   for (std::size_t t = 0; t < golden.size(); ++t) {

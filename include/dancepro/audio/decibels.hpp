@@ -1,8 +1,9 @@
 // Decibel scales (librosa.power_to_db, librosa.amplitude_to_db), in librosa's float32 arithmetic.
 //
 // power_to_db(S) = max(10·log10(max(S, amin)) − 10·log10(max(ref, amin)), max(·) − top_db):
-// the log is taken in float32, and the floor is float32(double(max) − top_db), as numpy 1.24
-// computes it. amplitude_to_db(S) = power_to_db(S², ref², amin², top_db) with S² in float32.
+// float32 values (10·log10 within an ulp of numpy's float32 log10), and the floor
+// float32(double(max) − top_db), as numpy 1.24 computes it. amplitude_to_db(S) =
+// power_to_db(S², ref², amin², top_db) with S² in float32.
 #pragma once
 
 #include <optional>

@@ -5,7 +5,6 @@
 
 #include <charconv>
 #include <cstdio>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,17 +35,15 @@ int main(int argc, char** argv) {
   std::string out_path;
   std::optional<std::int64_t> band;
   std::optional<double> band_rad;
-  dancepro::align::Accumulation accumulation = dancepro::align::Accumulation::Float64;
+  std::string dtype = "float64";
   app.add_option("--cost", cost_path, "rows x cols cost matrix (.npy, float64 or float32; other "
                  "numeric types are read as float64)")->required();
   app.add_option("--out", out_path, "the path (.npy, int64 K x 2)")->required();
   auto* band_option = app.add_option("--band", band, "Sakoe-Chiba radius in frames: |i - j| <= R");
   app.add_option("--band-rad", band_rad, "librosa's band_rad (global_constraints=True), a fraction "
                  "of min(rows, cols)")->excludes(band_option);
-  app.add_option("--dtype", accumulation, "accumulate in float64 (default) or float32 (the authors')")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, dancepro::align::Accumulation>{
-          {"float64", dancepro::align::Accumulation::Float64},
-          {"float32", dancepro::align::Accumulation::Float32}}));
+  app.add_option("--dtype", dtype, "accumulate in float64 (default) or float32 (the authors')")
+      ->check(CLI::IsMember({"float64", "float32"}));
   app.set_version_flag("--version", DANCEPRO_VERSION);
 
   return dancepro::io::run_tool(app, argc, argv, [&] {
@@ -58,7 +55,8 @@ int main(int argc, char** argv) {
     const std::int64_t cols = array.shape[1];
 
     dancepro::align::DtwOptions options;
-    options.accumulation = accumulation;
+    options.accumulation = dtype == "float32" ? dancepro::align::Accumulation::Float32
+                                              : dancepro::align::Accumulation::Float64;
     if (band) options.band = dancepro::align::square_band(*band);
     if (band_rad) options.band = dancepro::align::librosa_band(*band_rad, rows, cols);
 

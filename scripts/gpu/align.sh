@@ -3,17 +3,19 @@
 # LibTorch, no libsndfile/libsoxr — then runs the align tests (the CUDA ones first) and the
 # batched-DTW benchmark (issue: 64 × 3,000 × 3,000 ≤ 100 ms on one H100).
 #
-# Here first: scripts/vendor-headers.sh, then carry `.device` to the GPU machine and run
+# Here first: scripts/vendor-headers.sh, and for the golden tests
+#   mkdir -p .device/shared/golden && cp -a ../shared/golden/dtw .device/shared/golden/
+# then carry `.device` to the GPU machine and run there
 #   scripts/gpu/align.sh            # build into build/gpu-align, test, benchmark
-# The golden-file tests need ../shared/golden/dtw (or ./shared/golden/dtw) there; without it
-# they are skipped and only the self-contained CUDA tests run.
+# The golden-file tests read ../shared, ./shared or .device/shared (the first that has
+# golden/dtw); without one they are skipped and only the self-contained CUDA tests run.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 [[ -d .device/include/Eigen && -d .device/googletest ]] ||
   { echo "error: .device/ is missing: run scripts/vendor-headers.sh here and carry .device" >&2; exit 2; }
 
 shared=""
-for candidate in ../shared shared; do
+for candidate in ../shared shared .device/shared; do
   [[ -f $candidate/golden/dtw/golden.json ]] && { shared=$(cd "$candidate" && pwd); break; }
 done
 

@@ -1,6 +1,7 @@
 // The `dtw` tool (tools/dtw.cpp), run as a user runs it.
 #include <gtest/gtest.h>
 
+#include <span>
 #include <string>
 
 #include "dancepro/io/npy.hpp"
@@ -10,7 +11,13 @@
 namespace dancepro::align {
 namespace {
 
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+// The path in single quotes, for the shell.
+std::string quoted(const std::filesystem::path& path) {
+  std::string text = path.string();
+  text.insert(text.begin(), '\'');
+  text.push_back('\'');
+  return text;
+}
 
 TEST(DtwTool, WritesTheGoldenPathAndPrintsTheTotalCost) {
   const nlohmann::json golden_case = test::golden_dtw_case("band_rand_50x70_librosa_rad0.1");
@@ -47,6 +54,25 @@ TEST(DtwTool, AppliesASquareBand) {
       << output;
   EXPECT_EQ(output, "27\n");
   EXPECT_EQ(io::read_npy(out).shape[0], golden_case["path_len"].get<std::int64_t>());
+}
+
+TEST(DtwTool, AccumulatesAFloat32CostInFloat32WhenAsked) {
+  const nlohmann::json golden_case = test::golden_dtw_case("f32_rand_300x300");
+  const CostMatrix<float> cost = test::golden_cost_f32(golden_case);
+  const auto dir = dancepro::test::output_dir("dtw");
+  const std::int64_t shape[] = {cost.rows(), cost.cols()};
+  io::write_npy<float>(dir / "cost.npy", std::span<const float>(cost.data(), cost.size()), shape);
+  std::string output;
+  ASSERT_EQ(dancepro::test::run_command(quoted(dancepro::test::tool_path("dtw")) +
+                                            " --dtype float32 --cost " + quoted(dir / "cost.npy") +
+                                            " --out " + quoted(dir / "path.npy"),
+                                        &output),
+            0)
+      << output;
+  const nlohmann::json& f32 = golden_case["float32_accumulation"];
+  EXPECT_EQ(std::stod(output), f32["total_cost_f32"].get<double>()) << output;
+  EXPECT_EQ(io::read_npy(dir / "path.npy").to<std::int64_t>(),
+            io::read_npy(test::golden_dtw_dir() / f32["path"].get<std::string>()).to<std::int64_t>());
 }
 
 TEST(DtwTool, RejectsANon2DCostAndWritesNothing) {

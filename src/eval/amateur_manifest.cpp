@@ -67,7 +67,9 @@ AmateurManifest read_amateur_manifest(const std::filesystem::path& file,
     dance.professional = string_field(item, "professional", where, source);
     dance.professional_bvh = folder / string_field(item, "professional_bvh", where, source);
     dance.gt_index = folder / string_field(item, "gt_index", where, source);
-    if (item.contains("song_file")) dance.song_file = folder / string_field(item, "song_file", where, source);
+    // `augment` writes null for a dance without a song.
+    if (item.contains("song_file") && !item["song_file"].is_null())
+      dance.song_file = folder / string_field(item, "song_file", where, source);
     const json& frames = field(item, "frames", where, source);
     if (!frames.is_number_integer() || frames.get<std::int64_t>() < 3)
       throw Error(source, where + ": 'frames' must be an integer ≥ 3");

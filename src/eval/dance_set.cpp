@@ -1,5 +1,6 @@
 #include "dancepro/eval/dance_set.hpp"
 
+#include <cmath>
 #include <map>
 #include <optional>
 
@@ -53,13 +54,18 @@ std::vector<Eigen::Vector3d> root_centred(const DancePositions& dance) {
 }
 
 std::vector<int> song_beat_frames(const std::filesystem::path& song, double fps) {
-  audio::FeaturePreset preset = audio::exact_preset();
-  preset.fps = fps;
-  audio::validate_preset(preset);
+  if (!(fps > 0)) throw Error(song.string(), "music beats need a positive frame rate");
+  const audio::FeaturePreset preset = audio::exact_preset();
   const audio::Audio samples = audio::to_preset_rate(audio::decode_audio(song, {.quiet = true}), preset);
   const audio::BeatTrack beats =
       audio::preset_beats(audio::preset_onset(audio::preset_db(audio::preset_mel(samples, preset), preset), preset), preset);
-  return {beats.beat_frames.begin(), beats.beat_frames.end()};
+  // The preset's frames are at exactly preset.fps (60); a BVH's "Frame Time: 0.016667" says
+  // 59.9988, whose hop would not be a whole number of samples. Beat times map to the nearest
+  // dance frame, which for these rates is the same frame.
+  std::vector<int> frames;
+  for (const std::int64_t b : beats.beat_frames)
+    frames.push_back(static_cast<int>(std::lround(static_cast<double>(b) * fps / preset.fps)));
+  return frames;
 }
 
 DanceSet load_dance_set(const AmateurManifest& manifest, const DanceSetOptions& options) {

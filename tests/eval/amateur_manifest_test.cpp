@@ -46,6 +46,13 @@ TEST(AmateurManifest, AmateurBvhsDefaultToTheManifestFolder) {
   EXPECT_TRUE(m.dances[0].song_file.empty());
 }
 
+TEST(AmateurManifest, ANullSongMeansNoSong) {
+  const auto file = write_manifest(
+      R"({"schema": "amateur_val", "version": 1, "items": [{"name": "a_1", "bvh": "a_1.bvh", "professional": "a",
+          "professional_bvh": "a.bvh", "gt_index": "a_1.gt_index.npy", "frames": 480, "fps": 60, "song_file": null}]})");
+  EXPECT_TRUE(read_amateur_manifest(file).dances[0].song_file.empty());
+}
+
 TEST(AmateurManifest, RejectsAMissingField) {
   const auto file = write_manifest(
       R"({"schema": "x", "version": 1, "items": [{"name": "a_1", "bvh": "a_1.bvh", "frames": 480, "fps": 60}]})");

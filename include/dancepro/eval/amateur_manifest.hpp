@@ -29,7 +29,7 @@ struct AmateurManifest {
 };
 
 // Reads `file` (JSON: `schema`, `version` 1, `items[]` with name, bvh, professional,
-// professional_bvh, gt_index, frames, fps, optional song_file). Item paths are relative to the
+// professional_bvh, gt_index, frames, fps, optional song_file or null). Item paths are relative to the
 // manifest's folder, except `bvh`, which is relative to `amateur_dir` when one is given (the
 // shared set keeps its BVHs in an archive, unpacked elsewhere). Paths are resolved, not opened.
 // Throws dancepro::Error("FILE: …") on malformed JSON, a missing or mistyped field, an

@@ -61,9 +61,9 @@ struct DanceSetOptions {
 // professional's, or a missing song_file when music beats are asked for.
 DanceSet load_dance_set(const AmateurManifest& manifest, const DanceSetOptions& options = {});
 
-// The beat frames of a whole song at `fps` frames per second, from the audio module's beat
-// tracker with the `exact` preset (DESIGN §6.6, §6.7: hop = sample_rate / fps, so music frame t
-// is motion frame t).
+// The beat frames of a whole song as frames at `fps` frames per second, from the audio module's
+// beat tracker with the `exact` preset (DESIGN §6.6, §6.7: 60 fps, hop = sample_rate / 60, so
+// music frame t is motion frame t), rounded to the nearest frame at `fps` when it differs.
 std::vector<int> song_beat_frames(const std::filesystem::path& song, double fps);
 
 }  // namespace dancepro::eval

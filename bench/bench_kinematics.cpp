@@ -9,7 +9,8 @@
 //                 forward_rotations takes 57.5 ms for 2,878 frames × 27 joints)
 //   directions    bone directions → rotations, analytic (rotations_from_directions)
 //   ik            the authors' Jacobian IK, 20 iterations, damping 4, against the targets of
-//                 the augmentation's position blend with fixed weights (DESIGN §5.3 steps 5–6)
+//                 the augmentation's position blend with fixed weights (DESIGN §5.3 steps 5–6;
+//                 augment::blend_positions)
 //
 // Prints min / median / max of the job's own wall and CPU time over the repeats (the CPU time
 // is what a shared machine does not distort), and for `ik` the same per frame.
@@ -22,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "dancepro/augment/spatial_disturbance.hpp"
 #include "dancepro/motion/bone_directions.hpp"
 #include "dancepro/motion/canonical.hpp"
 #include "dancepro/motion/forward_kinematics.hpp"
@@ -33,34 +35,20 @@ namespace {
 
 using dancepro::motion::Motion;
 
-// DESIGN §5.3 step 5 on every frame, with the weight of joint j fixed at 0.3 or 2.2 (the two
-// clusters of the authors' draws), alternating by joint.
+// The augmentation's position blend (DESIGN §5.3 step 5, augment/spatial_disturbance.hpp) on
+// every frame, with fixed weights in the two clusters of the authors' draws: 0.3 and 2.2,
+// alternating by joint.
 std::vector<Eigen::Vector3d> blended_targets(const Motion& motion) {
-  const std::vector<int> limb = {3, 4, 5, 8, 9, 10, 19, 20, 21, 24, 25, 26};
-  const std::vector<int> spine = {12, 13, 15, 16};
-  const auto x = dancepro::motion::global_positions(motion);
-  std::vector<Eigen::Vector3d> y = x;
-  const int n = motion.joint_count();
-  for (int t = 0; t < motion.frames; ++t) {
-    for (int j = 1; j < n; ++j) {
-      const std::size_t i = static_cast<std::size_t>(t) * n + j;
-      const std::size_t p = static_cast<std::size_t>(t) * n + motion.skeleton.parents[j];
-      const Eigen::Vector3d e = x[i] - x[p];
-      const bool is_limb = std::find(limb.begin(), limb.end(), j) != limb.end();
-      const bool is_spine = std::find(spine.begin(), spine.end(), j) != spine.end();
-      if (!is_limb && !is_spine) {
-        y[i] = y[p] + e;
-        continue;
-      }
-      const double s = j % 2 ? 0.3 : 2.2, length = e.norm();
-      const Eigen::Vector3d up(0, is_limb ? -1 : 1, 0);
-      y[i] = y[p] + length * (s * e + (1 - s) * length * up).normalized();
-    }
-  }
-  return y;
+  namespace augment = dancepro::augment;
+  const augment::SpatialSettings settings;
+  const auto joints = static_cast<std::size_t>(motion.joint_count());
+  std::vector<double> weights(motion.rotations.size());
+  for (std::size_t i = 0; i < weights.size(); ++i) weights[i] = (i % joints) % 2 ? 0.3 : 2.2;
+  return augment::blend_positions(dancepro::motion::global_positions(motion),
+                                  motion.skeleton.parents, weights,
+                                  augment::bone_classes(motion.skeleton, settings),
+                                  Eigen::Vector3d(settings.up[0], settings.up[1], settings.up[2]));
 }
-
-}  // namespace
 
 double process_cpu_seconds() {
   timespec now{};
@@ -76,6 +64,8 @@ std::string spread(std::vector<double> values, double scale) {
                 scale * values[values.size() / 2], scale * values.back());
   return text;
 }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {

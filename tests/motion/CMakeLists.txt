@@ -26,3 +26,10 @@ add_executable(test_motion_long bvh_full_set_round_trip_test.cpp)
 target_link_libraries(test_motion_long PRIVATE dancepro_warnings dancepro_test_support GTest::gtest_main)
 gtest_discover_tests(test_motion_long DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 600
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The kinematics on the same 1,020 dances (about 12 s of CPU), label `long` as well.
+add_executable(test_kinematics_long kinematics_full_set_test.cpp)
+target_link_libraries(test_kinematics_long PRIVATE dancepro_warnings dancepro_test_support
+                      GTest::gtest_main)
+gtest_discover_tests(test_kinematics_long DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 600
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <span>
 #include <string>
@@ -26,6 +27,18 @@ inline std::vector<std::filesystem::path> shared_dance_paths() {
   }
   std::sort(paths.begin(), paths.end());
   return paths;
+}
+
+// The 1,020 dances of the train, val and test splits (DESIGN §3.1), by name.
+inline std::vector<std::string> split_dance_names() {
+  std::vector<std::string> names;
+  for (const std::string split : {"train", "val", "test"}) {
+    std::ifstream list(shared_dir() / "data/aistpp/splits" / (split + ".txt"));
+    for (std::string name; std::getline(list, name);) {
+      if (!name.empty()) names.push_back(name);
+    }
+  }
+  return names;
 }
 
 inline std::filesystem::path first_shared_dance() {

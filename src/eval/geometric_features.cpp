@@ -116,13 +116,12 @@ void load_pose(std::span<const Eigen::Vector3d> positions, std::size_t frame, in
 }
 
 // The reference's relations, with its operation order: NaN from a degenerate direction makes a
-// relation false, as numpy's comparisons do.
-bool holds(const Feature& f, const Pose& now, const Pose& before) {
+// relation false, as numpy's comparisons do. `threshold` is f.factor × its template length.
+bool holds(const Feature& f, double threshold, const Pose& now, const Pose& before) {
   const Eigen::Vector3d& a = now[f.points[0]];
   const Eigen::Vector3d& b = now[f.points[1]];
   const Eigen::Vector3d& c = now[f.points[2]];
   const Eigen::Vector3d& d = now[f.points[3]];
-  const double threshold = f.factor * template_length(f.length);
   switch (f.relation) {
     case Relation::Move: {  // velocity of c relative to a, along a → b (d is unused)
       const Eigen::Vector3d velocity = (c - a) - (before[f.points[2]] - before[f.points[0]]);
@@ -169,6 +168,10 @@ Eigen::VectorXd geometric_features(std::span<const Eigen::Vector3d> positions, i
                   std::to_string(joint_count));
   if (!(metres_per_unit > 0)) throw Error("geometric features: scale must be positive");
 
+  std::array<double, kGeometricFeatureCount> thresholds{};
+  for (std::size_t i = 0; i < kFeatures.size(); ++i)
+    thresholds[i] = kFeatures[i].factor * template_length(kFeatures[i].length);
+
   Eigen::VectorXd counts = Eigen::VectorXd::Zero(kGeometricFeatureCount);
   Pose before;
   Pose now;
@@ -176,8 +179,8 @@ Eigen::VectorXd geometric_features(std::span<const Eigen::Vector3d> positions, i
   for (std::size_t t = 1; t < frames; ++t) {
     std::swap(before, now);
     load_pose(positions, t, joint_count, map, metres_per_unit, now);
-    for (int i = 0; i < kGeometricFeatureCount; ++i)
-      if (holds(kFeatures[static_cast<std::size_t>(i)], now, before)) counts[i] += 1;
+    for (std::size_t i = 0; i < kFeatures.size(); ++i)
+      if (holds(kFeatures[i], thresholds[i], now, before)) counts[static_cast<Eigen::Index>(i)] += 1;
   }
   return counts / static_cast<double>(frames - 1);
 }

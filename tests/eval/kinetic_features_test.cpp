@@ -63,13 +63,14 @@ TEST(KineticFeatures, EnergyExpenditureIsTheAccelerationMagnitude) {
 }
 
 TEST(KineticFeatures, WindowAveragesOnlyTheTermsInsideTheClip) {
-  // Three frames, steps of 1 then 3 units in x: frame 1 averages both steps ((1+3)/2 per frame),
-  // frame 2 too (its k = +1 and +2 terms fall outside), so E_h = (2/Δt)².
+  // Three frames, steps of 1 then 3 units in x. The window w = 2 holds both steps for frame 1
+  // (k = 0, 1) and for frame 2 (k = −1, 0); the other terms need frames outside the clip. Both
+  // average 2 units per frame, so E_h = (2/Δt)².
   const std::vector<Vector3d> p = {{0, 0, 0}, {1, 0, 0}, {4, 0, 0}};
   const Eigen::VectorXd f = kinetic_features(p, 1, kJoint0);
   EXPECT_NEAR(f[0], 4.0 / (kDt * kDt), 1e-6);
-  // Only frame 1 has its three frames inside, at k = 0: (3 − 1)/Δt², and frame 2 reuses it via
-  // k = −1, so both frames see 2/Δt².
+  // One second difference lies inside, centred on frame 1: (3 − 1)/Δt². Frame 1 reaches it with
+  // k = 0 and frame 2 with k = −1, so both see 2/Δt².
   EXPECT_NEAR(f[2], 2.0 / (kDt * kDt), 1e-6);
 }
 

@@ -1,0 +1,173 @@
+// Benchmarks of the two networks (DESIGN §7 baselines): one forward pass at full length, and the
+// training step rate (forward + loss + backward + Adam) in frames per second.
+//
+//   bench_nn_torch align-forward   [--frames 2878] [--total 3000] [--threads 2] [--reps 5]
+//   bench_nn_torch enhance-forward [--frames 2880] [--total 2880] [--threads 1] [--reps 5]
+//   bench_nn_torch align-train     [--batch 4] [--total 1000] [--threads 2] [--reps 5]
+//   bench_nn_torch enhance-train   [--batch 4] [--total 1000] [--threads 2] [--reps 5]
+//   --device cpu|cuda (default cpu)
+//
+// Each prints the time of every repetition after one warm-up and the min / median / max.
+// align-forward runs both encoders and the affinity over the whole padded [T̄, T̄] plus its
+// min–max normalisation, as the authors' test phase does.
+#include <ATen/CPUGeneratorImpl.h>
+#include <CLI/CLI.hpp>
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <vector>
+
+#include "dancepro/io/tool.hpp"
+#include "dancepro/nn/affinity.hpp"
+#include "dancepro/nn/align_net.hpp"
+#include "dancepro/nn/device.hpp"
+#include "dancepro/nn/enhance_net.hpp"
+#include "dancepro/nn/losses.hpp"
+
+namespace {
+
+using dancepro::nn::AlignNet;
+using dancepro::nn::EnhanceNet;
+
+struct Options {
+  std::string device = "cpu";
+  int threads = 2;
+  int reps = 5;
+  std::int64_t frames = 0;  // real length; 0: the subcommand's default
+  std::int64_t total = 0;   // padded length T̄
+  std::int64_t batch = 4;
+};
+
+void synchronize(const c10::Device& device) {
+  if (device.is_cuda()) torch::cuda::synchronize();
+}
+
+// Runs `step` once to warm up, then `reps` times; prints each time and the summary.
+void time_it(const char* what, int reps, const c10::Device& device, double frames_per_step,
+             const std::function<void()>& step) {
+  step();
+  synchronize(device);
+  std::vector<double> seconds;
+  for (int r = 0; r < reps; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    step();
+    synchronize(device);
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    std::printf("%s rep %d: %.4f s\n", what, r, seconds.back());
+  }
+  std::sort(seconds.begin(), seconds.end());
+  const double median = seconds[seconds.size() / 2];
+  std::printf("%s: min %.4f s, median %.4f s, max %.4f s", what, seconds.front(), median, seconds.back());
+  if (frames_per_step > 0) std::printf(" (%.0f frames/s at the median)", frames_per_step / median);
+  std::printf("\n");
+}
+
+torch::Tensor padding_for(std::int64_t batch, std::int64_t frames, std::int64_t total,
+                          const c10::Device& device) {
+  return dancepro::nn::padding_mask(torch::full({batch}, frames, torch::kLong), total).to(device);
+}
+
+void align_forward(const Options& o, const c10::Device& device) {
+  const std::int64_t T = o.frames ? o.frames : 2878, total = o.total ? o.total : 3000;
+  AlignNet net(dancepro::nn::AlignNetConfig{});
+  net->to(device);
+  net->eval();
+  const torch::Tensor motion = torch::rand({1, 126, total}, device);
+  const torch::Tensor music = torch::randn({1, 80, total}, device);
+  const torch::Tensor padding = padding_for(1, T, total, device);
+  torch::NoGradGuard no_grad;
+  time_it("align forward (encoders)", o.reps, device, 0, [&] { net(motion, music, padding); });
+  time_it("align forward (encoders + affinity + min-max)", o.reps, device, 0, [&] {
+    const auto latents = net(motion, music, padding);
+    dancepro::nn::minmax_normalise(dancepro::nn::affinity(latents.motion, latents.music));
+  });
+}
+
+void enhance_forward(const Options& o, const c10::Device& device) {
+  const std::int64_t T = o.frames ? o.frames : 2880, total = o.total ? o.total : 2880;
+  EnhanceNet net(dancepro::nn::EnhanceNetConfig{});
+  net->to(device);
+  net->eval();
+  const torch::Tensor directions = torch::randn({1, 60, total}, device);
+  const torch::Tensor alignment =
+      torch::eye(total / net->downsampling(), device).unsqueeze(0);  // pooled identity
+  const torch::Tensor padding = padding_for(1, T, total, device);
+  torch::NoGradGuard no_grad;
+  time_it("enhance forward", o.reps, device, 0, [&] { net(directions, alignment, padding); });
+}
+
+void align_train(const Options& o, const c10::Device& device) {
+  const std::int64_t total = o.total ? o.total : 1000, B = o.batch;
+  AlignNet net(dancepro::nn::AlignNetConfig{});
+  net->to(device);
+  net->train();
+  torch::optim::Adam adam(net->parameters(), torch::optim::AdamOptions(1e-4));
+  const torch::Tensor motion = torch::rand({B, 126, total}, device);
+  const torch::Tensor music = torch::randn({B, 80, total}, device);
+  const torch::Tensor padding = padding_for(B, total, total, device);
+  const torch::Tensor anchors = torch::arange(total, torch::kLong).expand({B, total}).contiguous();
+  at::Generator generator = at::detail::createCPUGenerator(0);
+  time_it("align train step", o.reps, device, static_cast<double>(B * total), [&] {
+    adam.zero_grad();
+    const auto latents = net(motion, music, padding);
+    dancepro::nn::triplet_alignment_loss(latents.motion, latents.music, anchors, generator).backward();
+    adam.step();
+  });
+}
+
+void enhance_train(const Options& o, const c10::Device& device) {
+  const std::int64_t total = o.total ? o.total : 1000, B = o.batch;
+  EnhanceNet net(dancepro::nn::EnhanceNetConfig{});
+  net->to(device);
+  net->train();
+  torch::optim::Adam adam(net->parameters(), torch::optim::AdamOptions(1e-4));
+  const std::int64_t padded = (total + 7) / 8 * 8;
+  const torch::Tensor amateur = torch::randn({B, 60, padded}, device);
+  const torch::Tensor professional = torch::randn({B, 60, padded}, device);
+  const torch::Tensor alignment = torch::eye(padded / 8, device).expand({B, padded / 8, padded / 8});
+  const torch::Tensor padding = padding_for(B, total, padded, device);
+  const torch::Tensor lengths = (torch::rand({20}) + 1).to(device);
+  time_it("enhance train step", o.reps, device, static_cast<double>(B * total), [&] {
+    adam.zero_grad();
+    const torch::Tensor out = net(amateur, alignment, padding);
+    (dancepro::nn::reconstruction_loss(out, professional, padding) +
+     dancepro::nn::velocity_loss(out, professional, lengths, padding))
+        .backward();
+    adam.step();
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Benchmarks of the alignment and enhancement networks"};
+  app.require_subcommand(1);
+  app.fallthrough();  // the options below may follow the subcommand
+  Options o;
+  app.add_option("--device", o.device, "cpu or cuda");
+  app.add_option("--threads", o.threads, "LibTorch intra-op threads");
+  app.add_option("--reps", o.reps, "timed repetitions after one warm-up");
+  app.add_option("--frames", o.frames, "real length T");
+  app.add_option("--total", o.total, "padded length T-bar");
+  app.add_option("--batch", o.batch, "batch size (training)");
+  struct Job {
+    const char* name;
+    void (*run)(const Options&, const c10::Device&);
+  };
+  const Job jobs[] = {{"align-forward", align_forward},
+                      {"enhance-forward", enhance_forward},
+                      {"align-train", align_train},
+                      {"enhance-train", enhance_train}};
+  for (const Job& job : jobs) app.add_subcommand(job.name, job.name);
+  return dancepro::io::run_tool(app, argc, argv, [&] {
+    const c10::Device device = dancepro::nn::parse_device(o.device);
+    std::printf("threads: %d\n", dancepro::nn::set_torch_threads(o.threads));
+    torch::manual_seed(0);
+    for (const Job& job : jobs)
+      if (app.got_subcommand(job.name)) job.run(o, device);
+    return 0;
+  });
+}

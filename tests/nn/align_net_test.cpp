@@ -1,0 +1,78 @@
+#include "dancepro/nn/align_net.hpp"
+
+#include <gtest/gtest.h>
+
+#include "authors_reference.hpp"
+#include "dancepro/io/error.hpp"
+
+namespace dancepro::nn {
+namespace {
+
+using testing::parameter_count;
+
+TEST(AlignNet, HasTheAuthorsParameterCounts) {
+  AlignNet net(AlignNetConfig{});
+  EXPECT_EQ(parameter_count(*net), 3004238);
+  EXPECT_EQ(parameter_count(*net, "motion_enc.convs."), 1548798);
+  EXPECT_EQ(parameter_count(*net, "music_enc.convs."), 1057104);
+  EXPECT_EQ(parameter_count(*net, "motion_enc.transformer."), 199168);
+  EXPECT_EQ(parameter_count(*net, "music_enc.transformer."), 199168);
+}
+
+TEST(AlignNet, AblationWithoutTransformerKeepsTheConvs) {
+  AlignNetConfig config;
+  config.use_transformer = false;
+  EXPECT_EQ(parameter_count(*AlignNet(config)), 1548798 + 1057104);
+}
+
+TEST(AlignNet, AblationWithoutConvsUsesPerFrameLinears) {
+  AlignNetConfig config;
+  config.use_convs = false;
+  EXPECT_EQ(parameter_count(*AlignNet(config)), (126 * 128 + 128) + (80 * 128 + 128) + 2 * 199168);
+}
+
+TEST(AlignNet, RejectsTowersOfDifferentWidths) {
+  AlignNetConfig config;
+  config.music_enc.widths = {80, 128, 64};
+  EXPECT_THROW(AlignNet{config}, Error);
+}
+
+TEST(AlignNet, GivesLatentsAtTheFrameRateZeroOnPadding) {
+  AlignNet net(AlignNetConfig{});
+  const torch::Tensor padding = testing::padding_from_lengths({160, 90}, 160);
+  const AlignLatents out = net(torch::rand({2, 126, 160}), torch::randn({2, 80, 160}), padding);
+  EXPECT_EQ(out.motion.sizes(), (std::vector<std::int64_t>{2, 128, 160}));
+  EXPECT_EQ(out.music.sizes(), (std::vector<std::int64_t>{2, 128, 160}));
+  EXPECT_EQ(out.motion[1].slice(1, 90, 160).abs().max().item<double>(), 0.0);
+  EXPECT_EQ(out.music[1].slice(1, 90, 160).abs().max().item<double>(), 0.0);
+}
+
+TEST(AlignNet, RealOutputsDoNotDependOnThePaddedLength) {
+  // DESIGN §5.4: the stride-1 towers see 48 frames ahead, so T̄ ≥ T + 48 suffices.
+  torch::manual_seed(1);
+  AlignNet net(AlignNetConfig{});
+  net->eval();
+  const std::int64_t T = 100;
+  const torch::Tensor motion = torch::rand({1, 126, T});
+  const torch::Tensor music = torch::randn({1, 80, T});
+  const auto run = [&](std::int64_t total) {
+    namespace F = torch::nn::functional;
+    const auto pad = F::PadFuncOptions({0, total - T});
+    return net(F::pad(motion, pad), F::pad(music, pad), testing::padding_from_lengths({T}, total));
+  };
+  const AlignLatents shortest = run(T + 48), longer = run(256);
+  EXPECT_LT((shortest.motion.slice(2, 0, T) - longer.motion.slice(2, 0, T)).abs().max().item<double>(), 1e-5);
+  EXPECT_LT((shortest.music.slice(2, 0, T) - longer.music.slice(2, 0, T)).abs().max().item<double>(), 1e-5);
+}
+
+TEST(AlignNet, BackpropagatesIntoEveryParameter) {
+  AlignNet net(AlignNetConfig{});
+  const AlignLatents out = net(torch::rand({1, 126, 96}), torch::randn({1, 80, 96}), torch::Tensor());
+  (out.motion.sum() + out.music.pow(2).sum()).backward();
+  for (const auto& p : net->named_parameters())
+    EXPECT_TRUE(p.value().grad().defined() && p.value().grad().abs().sum().item<double>() > 0)
+        << p.key();
+}
+
+}  // namespace
+}  // namespace dancepro::nn

@@ -1,0 +1,106 @@
+#include "dancepro/nn/enhance_net.hpp"
+
+#include <gtest/gtest.h>
+
+#include "authors_reference.hpp"
+#include "dancepro/io/error.hpp"
+
+namespace dancepro::nn {
+namespace {
+
+using testing::parameter_count;
+const std::vector<int> kStrides{2, 2, 2};
+
+// A column-stochastic alignment: the real T×T block random with unit column sums, the identity
+// on padded frames (the stage-2 form, DESIGN §5.4).
+torch::Tensor stage_two_alignment(std::int64_t T, std::int64_t total) {
+  torch::manual_seed(9);
+  torch::Tensor w = torch::eye(total).unsqueeze(0).clone();
+  const torch::Tensor block = torch::rand({T, T});
+  w[0].slice(0, 0, T).slice(1, 0, T).copy_(block / block.sum(0, true));
+  return w;
+}
+
+TEST(EnhanceNet, HasTheAuthorsParameterCounts) {
+  EnhanceNet net(EnhanceNetConfig{});
+  EXPECT_EQ(parameter_count(*net), 2270652);
+  EXPECT_EQ(parameter_count(*net, "dance_enc.convs."), 1434048);
+  EXPECT_EQ(parameter_count(*net, "dance_enc.transformer."), 791552);
+  EXPECT_EQ(parameter_count(*net, "decoder."), 45052);
+}
+
+TEST(EnhanceNet, GivesDirectionsOfTheInputShapeZeroOnPadding) {
+  EnhanceNet net(EnhanceNetConfig{});
+  const std::int64_t total = 192;
+  const torch::Tensor alignment = pool_alignment(torch::eye(total).expand({2, total, total}), kStrides);
+  const torch::Tensor out =
+      net(torch::randn({2, 60, total}), alignment, testing::padding_from_lengths({192, 77}, total));
+  EXPECT_EQ(out.sizes(), (std::vector<std::int64_t>{2, 60, total}));
+  EXPECT_EQ(out[1].slice(1, 77, total).abs().max().item<double>(), 0.0);
+  EXPECT_GT(out[1].slice(1, 0, 77).abs().max().item<double>(), 0.0);
+}
+
+TEST(EnhanceNet, RealOutputsDoNotDependOnThePaddedLength) {
+  // DESIGN §5.4: independent whenever T̄ ≥ 8⌊(T−1)/8⌋ + 121; T = 100 gives 217, so 224.
+  torch::manual_seed(2);
+  EnhanceNet net(EnhanceNetConfig{});
+  net->eval();
+  const std::int64_t T = 100;
+  const torch::Tensor directions = torch::randn({1, 60, T});
+  const auto run = [&](std::int64_t total) {
+    namespace F = torch::nn::functional;
+    return net(F::pad(directions, F::PadFuncOptions({0, total - T})),
+               pool_alignment(stage_two_alignment(T, total), kStrides),
+               testing::padding_from_lengths({T}, total));
+  };
+  const torch::Tensor shortest = run(224), longer = run(320);
+  EXPECT_LT((shortest.slice(2, 0, T) - longer.slice(2, 0, T)).abs().max().item<double>(), 1e-5);
+}
+
+TEST(EnhanceNet, RejectsAnAlignmentAtFullResolution) {
+  EnhanceNet net(EnhanceNetConfig{});
+  EXPECT_THROW(net(torch::randn({1, 60, 160}), torch::eye(160).unsqueeze(0), torch::Tensor()), Error);
+}
+
+TEST(PoolAlignment, KeepsColumnSums) {
+  const torch::Tensor w = stage_two_alignment(50, 64);
+  const torch::Tensor pooled = pool_alignment(w, kStrides);
+  ASSERT_EQ(pooled.sizes(), (std::vector<std::int64_t>{1, 8, 8}));
+  EXPECT_LT((pooled.sum(1) - 1).abs().max().item<double>(), 1e-5);
+}
+
+TEST(PoolAlignment, IsTheBlockSumOverTheFactor) {
+  const torch::Tensor w = torch::rand({1, 64, 64});
+  const torch::Tensor pooled = pool_alignment(w, kStrides);
+  const double block = w[0].slice(0, 16, 24).slice(1, 40, 48).sum().item<double>() / 8;
+  EXPECT_NEAR(pooled[0][2][5].item<double>(), block, 1e-5);
+}
+
+TEST(Warp, IdentityAlignmentReturnsTheInput) {
+  const torch::Tensor latent = torch::randn({2, 16, 24});
+  const torch::Tensor identity = pool_alignment(torch::eye(192).expand({2, 192, 192}), kStrides);
+  EXPECT_TRUE(torch::allclose(warp(latent, identity), latent));
+}
+
+TEST(Warp, AveragesTheMotionFramesMatchedToAMusicFrame) {
+  const torch::Tensor latent = torch::tensor({1.0f, 3.0f, 10.0f}).view({1, 1, 3});
+  // Music frame 0 ← motion frames 0 and 1 (a column with two cells, normalised); 1 ← 2; 2 ← 2.
+  const torch::Tensor w = torch::tensor({0.5f, 0.0f, 0.0f, 0.5f, 0.0f, 0.0f, 0.0f, 1.0f, 1.0f}).view({1, 3, 3});
+  EXPECT_TRUE(torch::allclose(warp(latent, w), torch::tensor({2.0f, 10.0f, 10.0f}).view({1, 1, 3})));
+}
+
+TEST(Decoder, UpsamplesLinearlyWithoutAlignedCorners) {
+  Decoder decoder(1, DecoderConfig{{1}, {2}});
+  {
+    torch::NoGradGuard no_grad;
+    auto linear = decoder->layers[0]->as<torch::nn::Linear>();
+    linear->weight.fill_(1.0);
+    linear->bias.zero_();
+  }
+  // Source positions (t + 0.5)/2 − 0.5 = −0.25, 0.25, 0.75, 1.25, clamped to [0, 1].
+  const torch::Tensor out = decoder(torch::tensor({0.0f, 1.0f}).view({1, 1, 2}));
+  EXPECT_TRUE(torch::allclose(out, torch::tensor({0.0f, 0.25f, 0.75f, 1.0f}).view({1, 1, 4})));
+}
+
+}  // namespace
+}  // namespace dancepro::nn

@@ -1,0 +1,100 @@
+#include "dancepro/nn/transformer.hpp"
+
+#include <gtest/gtest.h>
+
+#include "authors_reference.hpp"
+
+namespace dancepro::nn {
+namespace {
+
+TransformerConfig small_config() { return TransformerConfig{2, 4, 48, 0.5}; }
+
+TEST(TransformerLayer, EqualsPyTorchsPostNormLayerWithTheDenseMask) {
+  torch::manual_seed(3);
+  const TransformerConfig config = small_config();
+  TransformerLayer ours(32, config);
+  torch::nn::TransformerEncoderLayer theirs(
+      torch::nn::TransformerEncoderLayerOptions(32, config.heads).dim_feedforward(48).dropout(0.5));
+  {
+    torch::NoGradGuard no_grad;
+    const auto mine = ours->named_parameters();
+    for (auto& p : theirs->named_parameters())
+      if (p.value().defined()) p.value().copy_(mine[p.key()]);
+  }
+  ours->eval();
+  theirs->eval();
+
+  const std::vector<std::int64_t> lengths{200, 120};
+  const torch::Tensor padding = testing::padding_from_lengths(lengths, 200);
+  const torch::Tensor x = torch::randn({2, 200, 32});
+  const torch::Tensor got = ours(x, full_resolution_band(AttentionConfig{}), padding);
+  const torch::Tensor expected =
+      theirs(x.transpose(0, 1), testing::authors_attention_mask(200), padding).transpose(0, 1);
+  // Rows whose band holds a real key (frames < length + 50).
+  EXPECT_LT((got[0] - expected[0]).abs().max().item<double>(), 1e-5);
+  EXPECT_LT((got[1].slice(0, 0, 170) - expected[1].slice(0, 0, 170)).abs().max().item<double>(), 1e-5);
+}
+
+TEST(TransformerStack, HasPyTorchsParameterNames) {
+  TransformerStack stack(32, small_config());
+  const auto parameters = stack->named_parameters();
+  for (const char* name : {"layers.0.self_attn.in_proj_weight", "layers.0.self_attn.in_proj_bias",
+                           "layers.0.self_attn.out_proj.weight", "layers.1.linear1.weight",
+                           "layers.1.linear2.bias", "layers.1.norm1.weight", "layers.1.norm2.bias"})
+    EXPECT_TRUE(parameters.contains(name)) << name;
+}
+
+TEST(TransformerStack, LayersStartWithIdenticalAttentionWeights) {
+  TransformerStack stack(32, small_config());
+  auto p = stack->named_parameters();
+  EXPECT_TRUE(torch::equal(p["layers.0.self_attn.in_proj_weight"], p["layers.1.self_attn.in_proj_weight"]));
+  EXPECT_TRUE(torch::equal(p["layers.0.self_attn.out_proj.weight"], p["layers.1.self_attn.out_proj.weight"]));
+  EXPECT_FALSE(torch::equal(p["layers.0.linear1.weight"], p["layers.1.linear1.weight"]));
+  EXPECT_FALSE(torch::equal(p["layers.0.linear2.weight"], p["layers.1.linear2.weight"]));
+}
+
+TEST(TransformerStack, CopiedWeightsAreNotShared) {
+  TransformerStack stack(32, small_config());
+  auto p = stack->named_parameters();
+  {
+    torch::NoGradGuard no_grad;
+    p["layers.0.self_attn.in_proj_weight"].add_(1.0);
+  }
+  EXPECT_FALSE(torch::equal(p["layers.0.self_attn.in_proj_weight"], p["layers.1.self_attn.in_proj_weight"]));
+}
+
+TEST(TransformerStack, InitialisesLikeTheAuthors) {
+  torch::manual_seed(11);
+  TransformerStack stack(256, TransformerConfig{2, 4, 256, 0.1});
+  auto p = stack->named_parameters();
+  const double d = 256;
+  // xavier_uniform on [3d, d]: bound √(6 / (d + 3d)).
+  EXPECT_LE(p["layers.0.self_attn.in_proj_weight"].abs().max().item<double>(), std::sqrt(6.0 / (4 * d)));
+  EXPECT_GT(p["layers.0.self_attn.in_proj_weight"].abs().max().item<double>(), 0.95 * std::sqrt(6.0 / (4 * d)));
+  // The default Linear init: U(−1/√d, 1/√d).
+  EXPECT_LE(p["layers.0.self_attn.out_proj.weight"].abs().max().item<double>(), 1.0 / std::sqrt(d));
+  // kaiming_normal fan_in: std √(2/d).
+  EXPECT_NEAR(p["layers.1.linear1.weight"].std().item<double>(), std::sqrt(2.0 / d), 0.03 * std::sqrt(2.0 / d));
+  for (const char* bias : {"layers.0.self_attn.in_proj_bias", "layers.0.self_attn.out_proj.bias",
+                           "layers.0.linear1.bias", "layers.1.linear2.bias", "layers.1.norm1.bias"})
+    EXPECT_EQ(p[bias].abs().max().item<double>(), 0.0) << bias;
+  EXPECT_TRUE(torch::equal(p["layers.1.norm2.weight"], torch::ones({256})));
+}
+
+TEST(TransformerStack, ParameterCountOfTheAlignmentTowers) {
+  EXPECT_EQ(testing::parameter_count(*TransformerStack(128, TransformerConfig{})), 199168);
+}
+
+TEST(TransformerLayer, DropoutActsOnlyInTraining) {
+  TransformerLayer layer(32, small_config());
+  const torch::Tensor x = torch::randn({1, 64, 32});
+  const AttentionBand band = full_resolution_band(AttentionConfig{});
+  layer->eval();
+  const torch::Tensor a = layer(x, band, torch::Tensor());
+  EXPECT_TRUE(torch::equal(layer(x, band, torch::Tensor()), a));
+  layer->train();
+  EXPECT_GT((layer(x, band, torch::Tensor()) - a).abs().max().item<double>(), 1e-3);
+}
+
+}  // namespace
+}  // namespace dancepro::nn

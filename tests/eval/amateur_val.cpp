@@ -1,6 +1,7 @@
 #include "amateur_val.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <string>
@@ -11,14 +12,25 @@ namespace dancepro::eval::test {
 
 std::filesystem::path amateur_val_folder() { return dancepro::test::shared_dir() / "data" / "amateur_val"; }
 
+// ctest runs every test in its own process, so the archive is unpacked once per build tree, not
+// once per test: into a private folder that is then renamed into place (atomic, so parallel
+// tests never see half a folder; the loser of a race drops its copy).
 std::filesystem::path amateur_val_bvh_dir() {
   static const std::filesystem::path dir = [] {
-    const auto out = dancepro::test::output_dir("amateur_val");
+    const auto build = dancepro::test::tool_path("eval").parent_path().parent_path();
+    const auto target = build / "test-output" / "amateur_val_bvh";
+    if (std::filesystem::exists(target)) return target;
+    const auto staging = build / "test-output" / ("amateur_val_bvh.tmp" + std::to_string(::getpid()));
+    std::filesystem::remove_all(staging);
+    std::filesystem::create_directories(staging);
     std::string output;
     const int status = dancepro::test::run_command(
-        "tar -xJf '" + (amateur_val_folder() / "bvh.tar.xz").string() + "' -C '" + out.string() + "'", &output);
+        "tar -xJf '" + (amateur_val_folder() / "bvh.tar.xz").string() + "' -C '" + staging.string() + "'", &output);
     EXPECT_EQ(status, 0) << output;
-    return out;
+    std::error_code ec;
+    if (status == 0) std::filesystem::rename(staging, target, ec);
+    if (status != 0 || ec) std::filesystem::remove_all(staging);
+    return target;
   }();
   return dir;
 }

@@ -9,7 +9,7 @@ namespace dancepro::eval::test {
 
 // ../shared/data/amateur_val: manifest.json, metrics.json, the gt_index files, bvh.tar.xz.
 std::filesystem::path amateur_val_folder();
-// The 80 amateur BVHs, unpacked from bvh.tar.xz once per test process under build/test-output.
+// The 80 amateur BVHs, unpacked from bvh.tar.xz once per build tree (build/test-output).
 std::filesystem::path amateur_val_bvh_dir();
 // metrics.json: the reference metrics of the untouched input.
 const nlohmann::json& amateur_val_reference();

@@ -145,7 +145,7 @@ TEST(UntouchedInput, ProfessionalsAlignBetterWithTheBeatsThanTheirAmateurCopies)
   // The amateurs are the professionals time-warped by up to ±50 frames between key points
   // (DESIGN §5.3), so their speed minima drift off the music's beats. The professional value is
   // the AIST++ ground-truth scale of the literature (Bailando reports 0.24 on SMPL joints).
-  AmateurManifest manifest = read_amateur_manifest(test::amateur_val_folder() / "manifest.json", test::amateur_val_bvh_dir());
+  const AmateurManifest manifest = read_amateur_manifest(test::amateur_val_folder() / "manifest.json", test::amateur_val_bvh_dir());
   DanceSetOptions set_options;
   set_options.music_beats = true;
   const DanceSet set = load_dance_set(manifest, set_options);
@@ -161,7 +161,9 @@ TEST(UntouchedInput, ProfessionalsAlignBetterWithTheBeatsThanTheirAmateurCopies)
       EXPECT_LE(d.beat_align, 1.0);
     }
   }
-  EXPECT_TRUE(std::isnan(evaluate_untouched_input(amateur_val(), without_fid_g()).beat_align));
+  DanceSet without_beats = set;
+  without_beats.has_music_beats = false;
+  EXPECT_TRUE(std::isnan(evaluate_untouched_input(without_beats, without_fid_g()).beat_align));
 }
 
 TEST(UntouchedInput, NeedsTwoDancesOnEachSideForFid) {

@@ -89,10 +89,13 @@ std::string format_untouched_input_table(const AmateurManifest& manifest, const 
     out += line("%-46s %s\n",
                 ("FID_g (32-dim, " + line("%.4f", metrics.smpl_metres_per_unit) + " m/unit, " + norm + ")").c_str(),
                 fid_text(metrics.fid_g, metrics.fid_g_unscalable).c_str());
+  const std::string beat_align = "BeatAlign (" + option_name(options.beat_align) + ", sigma 3 frames)";
   if (std::isfinite(metrics.beat_align))
-    out += line("%-46s %9.4f  (professional %.4f)\n",
-                ("BeatAlign (" + option_name(options.beat_align) + ", sigma 3 frames)").c_str(), metrics.beat_align,
+    out += line("%-46s %9.4f  (professional %.4f)\n", beat_align.c_str(), metrics.beat_align,
                 metrics.professional_beat_align);
+  else
+    out += line("%-46s %9s  (no music beats: --no-beat-align, or a build without an audio decoder)\n",
+                beat_align.c_str(), "-");
   out += "(TE/PE value: mean over " + std::string(options.pooling == Pooling::Frames ? "frames" : "dances") +
          "; min/median/max over dances; PE in skeleton units)\n";
   return out;

@@ -42,6 +42,16 @@ TEST(UntouchedInputReport, TableShowsEachMetricWithItsOptions) {
   EXPECT_NE(table.find("14.5000"), std::string::npos) << table;
   EXPECT_NE(table.find("FID_g (32-dim, 0.0592 m/unit, reference norm)"), std::string::npos) << table;
   EXPECT_EQ(table.find("a_1"), std::string::npos) << table;
+  EXPECT_NE(table.find("BeatAlign (bailando, sigma 3 frames)                   -  (no music beats"), std::string::npos)
+      << table;
+}
+
+TEST(UntouchedInputReport, TableShowsTheBeatAlignScoreOfBothSides) {
+  Example e = example();
+  e.metrics.beat_align = 0.1642;
+  e.metrics.professional_beat_align = 0.2246;
+  const std::string table = format_untouched_input_table(e.manifest, e.metrics, e.options, false);
+  EXPECT_NE(table.find("0.1642  (professional 0.2246)"), std::string::npos) << table;
 }
 
 TEST(UntouchedInputReport, TableListsDancesOnRequestAndNamesTheOptions) {

@@ -1,3 +1,4 @@
+// Bone directions from canonical positions, and back (`get_glb`).
 #include "dancepro/motion/bone_directions.hpp"
 
 #include "dancepro/io/error.hpp"

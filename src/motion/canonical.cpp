@@ -1,3 +1,4 @@
+// The canonical 21 joints in a skeleton: role names, bone lengths, selecting their rows.
 #include "dancepro/motion/canonical.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Forward kinematics of one frame and of whole motions, normalised or as the authors store them.
 #include "dancepro/motion/forward_kinematics.hpp"
 
 #include <array>

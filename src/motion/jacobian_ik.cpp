@@ -1,3 +1,4 @@
+// The authors' damped Jacobian IK, solved per iteration by dynamic programming over the tree.
 #include "dancepro/motion/jacobian_ik.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Joint maps: the YAML reader, the presets, and matching a map against a skeleton.
 #include "dancepro/motion/joint_map.hpp"
 
 #include <yaml-cpp/yaml.h>

@@ -1,3 +1,4 @@
+// Motion ↔ BvhFile: Euler channels in file order to quaternions and back, with continuous angles.
 #include "dancepro/motion/motion.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// The MotionEnc features: normalised absolute per-axis speed and its change.
 #include "dancepro/motion/motion_features.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Frame-rate conversion: slerp along the shorter arc, root linear.
 #include "dancepro/motion/resample.hpp"
 
 #include <algorithm>

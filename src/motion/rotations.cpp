@@ -1,3 +1,4 @@
+// Euler angles of the six orders, quaternions, and the authors' unnormalised quaternion matrix.
 #include "dancepro/motion/rotations.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// Back to rotations analytically: swings, least-squares fits, residual swings, top-down.
 #include "dancepro/motion/rotations_from_directions.hpp"
 
 #include <Eigen/Geometry>

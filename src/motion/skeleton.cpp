@@ -1,3 +1,4 @@
+// Skeleton lookups and the skeleton of a BVH hierarchy.
 #include "dancepro/motion/skeleton.hpp"
 
 #include <algorithm>

@@ -21,7 +21,7 @@
 // down (dynamic programming over the tree, as in Featherstone's articulated-body algorithm)
 // gives the exact minimiser in O(joints) 3×3 products, where the dense solve of the authors is an
 // 81×81 product and LU per iteration. It equals the dense solve to rounding, the sign of the
-// quaternions included (tests/motion/jacobian_ik_test.cpp), and costs about 65 µs per frame for
+// quaternions included (tests/motion/jacobian_ik_test.cpp), and costs about 70 µs per frame for
 // 20 iterations on the 27-joint skeleton (bench/RESULTS.md).
 #pragma once
 

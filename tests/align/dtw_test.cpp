@@ -91,8 +91,45 @@ TEST_P(DtwKernels, PrefersDiagonalThenLeftThenUpOnTies) {
   EXPECT_EQ(dtw(tall, o).path, (Path{{0, 0}, {1, 0}, {2, 0}, {3, 1}}));
 }
 
-TEST_P(DtwKernels, AgreeWithThePortableKernelOnRandomRectangles) {
-  // Sizes around the 16-row strips and 4-step blocks, bands of every kind, ties from int costs.
+// The recurrence of dtw.hpp written out literally over the whole D matrix (the golden README's
+// loops, with forbidden cells at +inf), as an independent reference for odd shapes and bands.
+DtwResult literal_dtw(const CostMatrix<double>& cost, const std::optional<Band>& band) {
+  const Eigen::Index rows = cost.rows();
+  const Eigen::Index cols = cost.cols();
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto allowed = [&](Eigen::Index i, Eigen::Index j) {
+    return !band || (j - i >= -band->below && j - i <= band->above);
+  };
+  CostMatrix<double> d(rows, cols);
+  CostMatrix<int> from(rows, cols);  // 0 diagonal, 1 left, 2 up
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    for (Eigen::Index j = 0; j < cols; ++j) {
+      const double c = allowed(i, j) ? cost(i, j) : inf;
+      if (i == 0 && j == 0) {
+        d(i, j) = c;
+      } else if (i == 0) {
+        d(i, j) = d(i, j - 1) + c, from(i, j) = 1;
+      } else if (j == 0) {
+        d(i, j) = d(i - 1, j) + c, from(i, j) = 2;
+      } else {
+        const double m = std::min({d(i - 1, j - 1), d(i, j - 1), d(i - 1, j)});
+        d(i, j) = m + c;
+        from(i, j) = m == d(i - 1, j - 1) ? 0 : m == d(i, j - 1) ? 1 : 2;
+      }
+    }
+  }
+  Path path{{rows - 1, cols - 1}};
+  for (Eigen::Index i = rows - 1, j = cols - 1; i > 0 || j > 0;) {
+    const int f = from(i, j);
+    if (f != 1) --i;
+    if (f != 2) --j;
+    path.insert(path.begin(), {i, j});
+  }
+  return {d(rows - 1, cols - 1), path};
+}
+
+TEST_P(DtwKernels, FollowTheLiteralRecurrenceOnOddShapesAndBands) {
+  // Sizes around the 16-row strips and 4-step blocks, bands of every width, ties from int costs.
   std::mt19937_64 random(20261214);
   const std::int64_t sizes[] = {1, 2, 3, 4, 5, 15, 16, 17, 31, 32, 33, 47, 64, 65};
   for (std::int64_t rows : sizes) {
@@ -111,13 +148,11 @@ TEST_P(DtwKernels, AgreeWithThePortableKernelOnRandomRectangles) {
       for (const auto& band : bands) {
         SCOPED_TRACE(std::to_string(rows) + " x " + std::to_string(cols) +
                      (band ? " band " + std::to_string(band->below) + "/" + std::to_string(band->above) : ""));
-        DtwOptions portable;
-        portable.kernel = DtwKernel::Portable;
-        portable.band = band;
-        DtwOptions tested = portable;
-        tested.kernel = GetParam();
-        const DtwResult expected = dtw(cost, portable);
-        const DtwResult result = dtw(cost, tested);
+        DtwOptions o;
+        o.kernel = GetParam();
+        o.band = band;
+        const DtwResult expected = literal_dtw(cost, band);
+        const DtwResult result = dtw(cost, o);
         EXPECT_EQ(result.path, expected.path);
         EXPECT_EQ(result.total_cost, expected.total_cost);
       }

@@ -53,6 +53,7 @@ struct BvhFile {
   int channel_count() const;
   // Index of the first channel of joint j within a frame row.
   int channel_offset(int joint) const;
+  // Frame t's channel_count() values, t in [0, frame_count).
   std::span<const double> frame(std::int64_t t) const;
   std::span<double> frame(std::int64_t t);
   double fps() const { return 1.0 / frame_time; }

@@ -110,7 +110,9 @@ AugmentReport run_augment_job(const AugmentJob& job) {
   if (job.show_progress) progress.emplace("augment", static_cast<std::int64_t>(dances.size()), "dances");
 
   const auto work = [&] {
-    for (std::size_t i; !failed && (i = next++) < dances.size();) {
+    while (!failed) {
+      const std::size_t i = next++;
+      if (i >= dances.size()) break;
       try {
         outcomes[i] = augment_one(dances[i], job, ik_threads);
       } catch (...) {

@@ -73,34 +73,36 @@ void for_each_power_frame(
   const int n_fft = options.n_fft;
   const std::int64_t frames = stft_frame_count(n, options);
   const std::int64_t shift = options.center ? n_fft / 2 : 0;
-  const std::vector<double> window = stft_window(options);
+  const std::vector<double> window64 = stft_window(options);
+  const std::vector<float> window(window64.begin(), window64.end());
 
-  RealFft fft(n_fft);
-  const std::span<double> frame = fft.signal();
-  const std::span<const std::complex<double>> spectrum = fft.spectrum();
-  std::vector<float> power(static_cast<std::size_t>(fft.bins()));
+  auto inside = [&](std::int64_t start) { return start >= 0 && start + n_fft <= n; };
+  auto sample = [&](std::int64_t i) -> float {
+    if (i >= 0 && i < n) return samples[i];
+    return options.padding == Padding::Reflect ? samples[reflect_index(i, n)] : 0.0f;
+  };
 
-  for (std::int64_t t = 0; t < frames; ++t) {
-    const std::int64_t start = t * options.hop - shift;
-    if (start >= 0 && start + n_fft <= n) {
-      // float32 sample × float64 window, as numpy broadcasts `fft_window * y_frames`.
-      const float* x = samples.data() + start;
-      for (int k = 0; k < n_fft; ++k) frame[k] = window[k] * x[k];
+  // Frames t and t + 1 go through one complex FFT as z = a + i·b (real_fft.hpp): a frame's power
+  // from the pair and from its own real transform differ by float32 rounding only.
+  RealFftPair fft(n_fft);
+  std::complex<float>* z = fft.signals().data();
+  std::vector<float> power_a(static_cast<std::size_t>(fft.bins()));
+  std::vector<float> power_b(static_cast<std::size_t>(fft.bins()));
+  for (std::int64_t t = 0; t < frames; t += 2) {
+    const bool pair = t + 1 < frames;
+    const std::int64_t a = t * options.hop - shift;
+    const std::int64_t b = a + options.hop;
+    if (pair && inside(a) && inside(b)) {
+      const float* xa = samples.data() + a;
+      const float* xb = samples.data() + b;
+      for (int k = 0; k < n_fft; ++k) z[k] = {window[k] * xa[k], window[k] * xb[k]};
     } else {
-      for (int k = 0; k < n_fft; ++k) {
-        const std::int64_t i = start + k;
-        double value = 0.0;
-        if (i >= 0 && i < n) value = samples[i];
-        else if (options.padding == Padding::Reflect) value = samples[reflect_index(i, n)];
-        frame[k] = window[k] * value;
-      }
+      for (int k = 0; k < n_fft; ++k)
+        z[k] = {window[k] * sample(a + k), pair ? window[k] * sample(b + k) : 0.0f};
     }
-    fft.forward();
-    // librosa keeps the STFT as complex64 and squares np.abs of it in float32; squaring the
-    // float64 coefficients and rounding once differs from that by at most a few float32 ulps.
-    for (std::size_t k = 0; k < power.size(); ++k)
-      power[k] = static_cast<float>(std::norm(spectrum[k]));
-    consume(t, power);
+    fft.power_spectra(power_a.data(), power_b.data());
+    consume(t, power_a);
+    if (pair) consume(t + 1, power_b);
   }
 }
 

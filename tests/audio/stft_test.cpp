@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "dancepro/audio/real_fft.hpp"
 #include "dancepro/io/error.hpp"
 
 namespace dancepro::audio {
@@ -82,6 +83,47 @@ TEST(StftPower, ReflectPaddingMirrorsTheSignalAboutItsEnds) {
   double dc_last = 0;
   for (int k = 0; k < 8; ++k) dc_last += w[k] * last_reflect[k];
   EXPECT_FLOAT_EQ(reflect(0, 3), static_cast<float>(dc_last * dc_last));
+}
+
+// Each frame's power in float64 with its own real transform: the reference for the float32
+// frame-pair path.
+Spectrogram reference_power(const std::vector<float>& y, const StftOptions& o) {
+  const std::vector<double> w = stft_window(o);
+  RealFft fft(o.n_fft);
+  const auto frames = stft_frame_count(static_cast<std::int64_t>(y.size()), o);
+  Spectrogram out(o.n_fft / 2 + 1, frames);
+  for (std::int64_t t = 0; t < frames; ++t) {
+    for (int k = 0; k < o.n_fft; ++k) {
+      const std::int64_t i = t * o.hop - o.n_fft / 2 + k;
+      fft.signal()[k] = i >= 0 && i < static_cast<std::int64_t>(y.size()) ? w[k] * y[i] : 0.0;
+    }
+    fft.forward();
+    for (int k = 0; k <= o.n_fft / 2; ++k) out(k, t) = static_cast<float>(std::norm(fft.spectrum()[k]));
+  }
+  return out;
+}
+
+TEST(StftPower, AQuietFrameBesideALoudOneKeepsItsPrecision) {
+  // Frames are transformed in pairs; a pair's rounding follows its louder frame. Noise 80 dB
+  // down, then a loud chord from mid-frame on: every bin within 60 dB of the spectrogram's peak
+  // stays within 1e-4 of the float64 reference (the bound of the mel parity test, per bin).
+  std::vector<float> y(40000);
+  std::uint32_t state = 1;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    state = state * 1664525u + 1013904223u;
+    y[i] = 1e-4f * (static_cast<float>(state >> 8) / 16777216.0f - 0.5f);
+    if (i >= 20000 + 300) y[i] += 0.3f * std::sin(0.02f * static_cast<float>(i)) + 0.3f * std::sin(0.0731f * static_cast<float>(i));
+  }
+  const StftOptions o{.n_fft = 2048, .hop = 735};
+  const Spectrogram ours = stft_power(y, o);
+  const Spectrogram reference = reference_power(y, o);
+  const float floor = 1e-6f * reference.maxCoeff();
+  double worst = 0;
+  for (Eigen::Index t = 0; t < reference.cols(); ++t)
+    for (Eigen::Index k = 0; k < reference.rows(); ++k)
+      if (reference(k, t) >= floor)
+        worst = std::max(worst, std::abs(static_cast<double>(ours(k, t)) - reference(k, t)) / reference(k, t));
+  EXPECT_LE(worst, 1e-4);
 }
 
 TEST(StftPower, VisitsEveryFrameOnceInOrder) {

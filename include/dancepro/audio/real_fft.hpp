@@ -1,20 +1,24 @@
-// Real-input discrete Fourier transforms of one size, through FFTW in double precision.
+// Discrete Fourier transforms of real signals through FFTW, of one size per object.
 //
-// Double precision because librosa transforms in float64 too (its frames are float32 samples
-// times a float64 window, handed to numpy's FFT), and on these machines FFTW's double r2c costs
-// the same as its float one.
+// RealFft: one signal in double precision, forward and inverse (the tempogram's autocorrelation,
+// which librosa computes in float64 too).
+// RealFftPair: two signals a, b at once in single precision, as one complex FFT of z = a + i·b,
+// giving their power spectra — the STFT's workhorse. Single-precision complex FFTs are FFTW's
+// fastest here (8 lanes of AVX, and its FFTW_ESTIMATE plan is good, unlike its float r2c one):
+// two frames cost less than one double r2c.
 //
-// Plans are made once per size and direction for the whole process, with FFTW_ESTIMATE
+// Plans are made once per size, kind and precision for the whole process, with FFTW_ESTIMATE
 // (deterministic: the same plan, hence the same bits, on every run; no measuring at start-up), and
-// are shared by every RealFft of that size. Planning runs under a mutex because FFTW's planner is
-// not thread-safe; executing is (new-array execute on the buffers each RealFft owns). So: one
-// RealFft per thread, as many threads as you like.
+// are shared by every object of that size. Planning runs under a mutex because FFTW's planner is
+// not thread-safe; executing is (new-array execute on the buffers each object owns). So: one
+// object per thread, as many threads as you like.
 #pragma once
 
 #include <complex>
 #include <span>
 
 struct fftw_plan_s;
+struct fftwf_plan_s;
 
 namespace dancepro::audio {
 
@@ -49,6 +53,32 @@ class RealFft {
   std::complex<double>* spectrum_;
   fftw_plan_s* forward_plan_;
   fftw_plan_s* inverse_plan_;
+};
+
+class RealFftPair {
+ public:
+  // `size` ≥ 2 points, even.
+  explicit RealFftPair(int size);
+  ~RealFftPair();
+  RealFftPair(const RealFftPair&) = delete;
+  RealFftPair& operator=(const RealFftPair&) = delete;
+
+  int size() const { return size_; }
+  int bins() const { return size_ / 2 + 1; }
+
+  // The size() points of z: signal a in the real parts, signal b in the imaginary parts.
+  std::span<std::complex<float>> signals() { return {signals_, static_cast<std::size_t>(size_)}; }
+
+  // Transforms z and writes |A[k]|² and |B[k]|² for k < bins(), where, from Z = DFT(z),
+  // A[k] = (Z[k] + conj Z[N−k])/2 and B[k] = (Z[k] − conj Z[N−k])/(2i) are the spectra of a and b.
+  // Overwrites nothing of signals().
+  void power_spectra(float* power_a, float* power_b);
+
+ private:
+  int size_;
+  std::complex<float>* signals_;
+  std::complex<float>* spectrum_;
+  fftwf_plan_s* plan_;
 };
 
 }  // namespace dancepro::audio

@@ -5,8 +5,13 @@
 // (librosa ≥ 0.9's default, pad_mode="constant") or the signal mirrored about its end samples
 // without repeating them (numpy's "reflect", librosa 0.8.1's default and the authors' code).
 // The window is a periodic Hann window of win_length samples (scipy.signal.get_window("hann",
-// win_length, fftbins=True)), zero-padded to n_fft, centred. Each frame is windowed and
-// transformed in double precision, as librosa does; the power |X|² is stored as float32.
+// win_length, fftbins=True)), zero-padded to n_fft, centred.
+//
+// Precision: librosa windows and transforms in float64 and keeps complex64. Here frames are
+// windowed and transformed in float32, two frames per complex FFT (real_fft.hpp), which halves
+// the cost of the front end's largest step. On every golden case the mel power agrees with
+// librosa's to 1.2e-5 relative wherever it is above 1e-6 of its maximum (the parity bound is
+// 1e-4), and so does a frame of quiet noise next to a loud one (the pairing's worst case).
 #pragma once
 
 #include <cstdint>

@@ -2,11 +2,16 @@
 //
 //   features --music SONG --preset exact|official|PRESET.yaml --kind KIND --out FILE.npy
 //            [--fps 60] [--frames F] [--set key=value ...]
+//   features --dance FILE.bvh --kind directions|motion|kinetic --out FILE.npy
+//            [--skeleton PRESET|MAP.yaml]
 //
 // Music kinds (DESIGN §5.2, §9): mel (power), db, norm (db normalised over the song), clip (the
 // music encoder's input for a dance of --frames F frames), written as float32 frames × bands;
-// onset, float32 (frames,); beats, int64 frame indices. Bad input prints one line
-// `error: FILE: …`, exits 2 and writes nothing.
+// onset, float32 (frames,); beats, int64 frame indices.
+// Dance kinds (DESIGN §4.3, §5.1, §6.4): directions, the 20 unit bone directions (T × 60);
+// motion, the MotionEnc features (T × 126); kinetic, the AIST++ kinetic feature vector of the
+// 21 canonical joints (63), all float32. Bad input prints one line `error: FILE: …`, exits 2 and
+// writes nothing.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -16,9 +21,13 @@
 #include "dancepro/audio/clip_normalization.hpp"
 #include "dancepro/audio/decode.hpp"
 #include "dancepro/audio/music_features.hpp"
+#include "dancepro/eval/kinetic_features.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/npy.hpp"
 #include "dancepro/io/tool.hpp"
+#include "dancepro/motion/bone_directions.hpp"
+#include "dancepro/motion/joint_map.hpp"
+#include "dancepro/motion/motion_features.hpp"
 
 namespace {
 
@@ -93,25 +102,100 @@ int write_music_features(const MusicRequest& r) {
   return 0;
 }
 
+struct DanceRequest {
+  std::string bvh;
+  std::string kind = "directions";
+  std::string skeleton = "auto";  // a preset, a map file, or auto-detection among the presets
+  std::string out;
+};
+
+motion::JointMap joint_map_for(const motion::Skeleton& skeleton, const DanceRequest& r) {
+  if (r.skeleton != "auto") return motion::load_joint_map(r.skeleton);
+  if (auto map = motion::detect_joint_map(skeleton)) return *map;
+  throw Error(r.bvh, "no skeleton preset matches this hierarchy: give --skeleton MAP.yaml");
+}
+
+void write_frames_by_channels(const std::string& out, std::span<const double> values,
+                              std::int64_t channels) {
+  const std::vector<float> narrowed(values.begin(), values.end());
+  const std::int64_t shape[] = {static_cast<std::int64_t>(values.size()) / channels, channels};
+  io::write_npy<float>(out, narrowed, shape);
+}
+
+int write_dance_features(const DanceRequest& r) {
+  const motion::Motion dance = motion::motion_from_bvh(motion::read_bvh(r.bvh));
+  const motion::CanonicalJoints canonical =
+      motion::resolve_canonical_joints(joint_map_for(dance.skeleton, r), dance.skeleton, r.bvh);
+  const std::vector<Eigen::Vector3d> positions = motion::select_canonical(
+      motion::global_positions(dance), dance.joint_count(), canonical);
+  const auto frames = static_cast<long long>(dance.frames);
+  if (r.kind == "directions") {
+    const auto lengths = motion::canonical_bone_lengths(dance.skeleton, canonical);
+    const auto directions = motion::bone_directions(positions, lengths);
+    const std::span<const double> flat(directions.front().data(), 3 * directions.size());
+    write_frames_by_channels(r.out, flat, motion::kBoneDirectionChannels);
+  } else if (r.kind == "motion") {
+    write_frames_by_channels(r.out, motion::motion_features(positions),
+                             motion::kMotionFeatureChannels);
+  } else {
+    std::vector<int> joints(motion::kCanonicalJointCount);
+    for (int j = 0; j < motion::kCanonicalJointCount; ++j) joints[j] = j;
+    eval::KineticFeatureOptions options;
+    options.frame_time = 1.0 / dance.fps;
+    const Eigen::VectorXd features =
+        eval::kinetic_features(positions, motion::kCanonicalJointCount, joints, options);
+    const std::vector<float> narrowed(features.data(), features.data() + features.size());
+    const std::int64_t shape[] = {features.size()};
+    io::write_npy<float>(r.out, narrowed, shape);
+  }
+  std::printf("%s: %s of %lld frames -> %s\n", r.bvh.c_str(), r.kind.c_str(), frames,
+              r.out.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Write music features (mel, dB, onsets, beats, a dance's encoder input) as .npy"};
+  CLI::App app{"Write music features (mel, dB, onsets, beats, a dance's encoder input) or dance "
+               "features (bone directions, MotionEnc features, kinetic features) as .npy"};
   MusicRequest music;
+  DanceRequest dance;
+  std::string kind;
+  std::string out;
   CLI::Option* music_option =
       app.add_option("--music", music.song, "the song (WAV, FLAC, Ogg, MP3)");
+  CLI::Option* dance_option = app.add_option("--dance", dance.bvh, "the dance (BVH)");
+  music_option->excludes(dance_option);
+  app.add_option("--skeleton", dance.skeleton,
+                 "--dance: joint map preset (aistpp, cmu, mixamo, smpl24), MAP.yaml, or auto")
+      ->capture_default_str();
   app.add_option("--preset", music.preset, "exact | official | a preset YAML file")
       ->capture_default_str();
   app.add_option("--set", music.overrides, "preset overrides, key=value (e.g. stft.hop=512)");
-  app.add_option("--kind", music.kind, "what to write")
-      ->check(CLI::IsMember({"mel", "db", "norm", "clip", "onset", "beats"}))
-      ->capture_default_str();
+  app.add_option("--kind", kind,
+                 "--music: mel|db|norm|clip|onset|beats (default mel); "
+                 "--dance: directions|motion|kinetic (default directions)");
   app.add_option("--fps", music.fps, "motion frame rate (exact: hop = sample_rate / fps)");
   app.add_option("--frames", music.frames, "the dance's frame count (for --kind clip)");
-  app.add_option("--out", music.out, "the .npy file to write")->required();
+  app.add_option("--out", out, "the .npy file to write")->required();
 
   return dancepro::io::run_tool(app, argc, argv, [&] {
-    if (*music_option) return write_music_features(music);
-    throw dancepro::Error("nothing to compute: give --music SONG");
+    const auto check_kind = [&](std::string& target, std::initializer_list<const char*> kinds) {
+      if (!kind.empty()) target = kind;
+      for (const char* k : kinds)
+        if (target == k) return;
+      throw dancepro::Error("--kind " + target + ": not a kind of this input");
+    };
+    if (*music_option) {
+      check_kind(music.kind, {"mel", "db", "norm", "clip", "onset", "beats"});
+      music.out = out;
+      return write_music_features(music);
+    }
+    if (*dance_option) {
+      check_kind(dance.kind, {"directions", "motion", "kinetic"});
+      dance.out = out;
+      return write_dance_features(dance);
+    }
+    throw dancepro::Error("nothing to compute: give --music SONG or --dance FILE.bvh");
   });
 }

@@ -16,8 +16,9 @@ dancepro_test_suite(motion SOURCES
   rotations_from_directions_test.cpp
   jacobian_ik_test.cpp
   resample_test.cpp
+  features_dance_tool_test.cpp
 )
-add_dependencies(test_motion inspect)  # inspect_tool_test.cpp runs it
+add_dependencies(test_motion inspect features)  # the *_tool_test.cpp files run them
 
 # The full-set round trip (1,020 dances, ~5 s on 2 cores) needs build/data/aistpp-full: label
 # `long`, which the ci and release test presets exclude. Run it with

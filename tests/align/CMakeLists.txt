@@ -16,3 +16,5 @@ endif()
 dancepro_test_suite(align SOURCES ${_align_tests})
 # strip_backpointers_test.cpp checks the internal predecessor layout.
 target_include_directories(test_align PRIVATE ${PROJECT_SOURCE_DIR}/src/align)
+# dtw_tool_test.cpp runs build/bin/dtw: build it with the tests.
+add_dependencies(test_align dtw)

@@ -1,3 +1,4 @@
+// One amateur copy: the steps of DESIGN §5.3 in the authors' order of draws.
 #include "dancepro/augment/augment_dance.hpp"
 
 #include <cmath>

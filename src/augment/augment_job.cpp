@@ -1,3 +1,4 @@
+// The augment job: dances in parallel, atomic outputs per copy, the manifest at the end.
 #include "dancepro/augment/augment_job.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// The augment config's schema, its enum choices and its range checks.
 #include "dancepro/augment/config.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// Input lists: split files, BVH folders, song maps; unusable inputs become skipped entries.
 #include "dancepro/augment/dance_inputs.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Ground truth: the exact inverse warp, the authors' anti_target route, and the matrix form.
 #include "dancepro/augment/ground_truth.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// Key points: the authors' beat snapping with its non-reset pointer and all-or-nothing fallback.
 #include "dancepro/augment/key_frames.hpp"
 
 #include <algorithm>

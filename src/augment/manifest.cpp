@@ -1,3 +1,4 @@
+// manifest.json in the amateur_val schema, with the run's seed, config and skipped inputs.
 #include "dancepro/augment/manifest.hpp"
 
 #include <nlohmann/json.hpp>

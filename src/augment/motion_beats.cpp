@@ -1,3 +1,4 @@
+// Motion beats: the authors' velocity-direction reversals, thinned by the minimum gap.
 #include "dancepro/augment/motion_beats.hpp"
 
 #include <limits>

@@ -1,3 +1,4 @@
+// MT19937 with numpy's double construction, and the per-copy seeds (splitmix64, FNV-1a).
 #include "dancepro/augment/random_stream.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// Spatial disturbance: key weights with the sign trick, their interpolation, the bone blend.
 #include "dancepro/augment/spatial_disturbance.hpp"
 
 #include <cmath>

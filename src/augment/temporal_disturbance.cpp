@@ -1,3 +1,4 @@
+// Temporal disturbance: shift draws with either check, the warp, and frame sampling.
 #include "dancepro/augment/temporal_disturbance.hpp"
 
 #include <algorithm>

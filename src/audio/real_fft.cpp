@@ -78,62 +78,46 @@ class PlanCache {
   std::map<Key, fftwf_plan> float_plans_;
 };
 
+// Throws std::bad_alloc when FFTW has no memory left.
+template <class T>
+FftwBuffer<T> fftw_buffer(int count) {
+  FftwBuffer<T> buffer(static_cast<T*>(fftw_malloc(sizeof(T) * static_cast<std::size_t>(count))));
+  if (!buffer) throw std::bad_alloc();
+  return buffer;
+}
+
 }  // namespace
 
-RealFft::RealFft(int size)
-    : size_(size),
-      signal_(nullptr),
-      spectrum_(nullptr),
-      forward_plan_(nullptr),
-      inverse_plan_(nullptr) {
-  if (size < 1) throw std::invalid_argument("RealFft: size must be at least 1");
-  forward_plan_ = PlanCache::instance().real(size, true);
-  inverse_plan_ = PlanCache::instance().real(size, false);
-  signal_ = fftw_alloc_real(static_cast<std::size_t>(size));
-  spectrum_ = reinterpret_cast<std::complex<double>*>(
-      fftw_alloc_complex(static_cast<std::size_t>(bins())));
-  if (!signal_ || !spectrum_) {
-    fftw_free(signal_);
-    fftw_free(spectrum_);
-    throw std::bad_alloc();
-  }
-}
+void FftwFree::operator()(void* memory) const noexcept { fftw_free(memory); }
 
-RealFft::~RealFft() {
-  fftw_free(signal_);
-  fftw_free(spectrum_);
-}
+RealFft::RealFft(int size)
+    : size_(size >= 1 ? size : throw std::invalid_argument("RealFft: size must be at least 1")),
+      signal_(fftw_buffer<double>(size_)),
+      spectrum_(fftw_buffer<std::complex<double>>(bins())),
+      forward_plan_(PlanCache::instance().real(size_, true)),
+      inverse_plan_(PlanCache::instance().real(size_, false)) {}
 
 void RealFft::forward() {
   // std::complex<double> and fftw_complex (double[2]) have the same layout (FFTW manual §4.1.1).
-  fftw_execute_dft_r2c(forward_plan_, signal_, reinterpret_cast<fftw_complex*>(spectrum_));
+  fftw_execute_dft_r2c(forward_plan_, signal_.get(), reinterpret_cast<fftw_complex*>(spectrum_.get()));
 }
 
 void RealFft::inverse() {
-  fftw_execute_dft_c2r(inverse_plan_, reinterpret_cast<fftw_complex*>(spectrum_), signal_);
+  fftw_execute_dft_c2r(inverse_plan_, reinterpret_cast<fftw_complex*>(spectrum_.get()), signal_.get());
 }
 
-RealFftPair::RealFftPair(int size) : size_(size), signals_(nullptr), spectrum_(nullptr), plan_(nullptr) {
-  if (size < 2 || size % 2) throw std::invalid_argument("RealFftPair: size must be even and at least 2");
-  plan_ = PlanCache::instance().complex_float(size);
-  signals_ = reinterpret_cast<std::complex<float>*>(fftwf_alloc_complex(static_cast<std::size_t>(size)));
-  spectrum_ = reinterpret_cast<std::complex<float>*>(fftwf_alloc_complex(static_cast<std::size_t>(size)));
-  if (!signals_ || !spectrum_) {
-    fftwf_free(signals_);
-    fftwf_free(spectrum_);
-    throw std::bad_alloc();
-  }
-}
-
-RealFftPair::~RealFftPair() {
-  fftwf_free(signals_);
-  fftwf_free(spectrum_);
-}
+RealFftPair::RealFftPair(int size)
+    : size_(size >= 2 && size % 2 == 0
+                ? size
+                : throw std::invalid_argument("RealFftPair: size must be even and at least 2")),
+      signals_(fftw_buffer<std::complex<float>>(size_)),
+      spectrum_(fftw_buffer<std::complex<float>>(size_)),
+      plan_(PlanCache::instance().complex_float(size_)) {}
 
 void RealFftPair::power_spectra(float* power_a, float* power_b) {
-  fftwf_execute_dft(plan_, reinterpret_cast<fftwf_complex*>(signals_),
-                    reinterpret_cast<fftwf_complex*>(spectrum_));
-  const std::complex<float>* z = spectrum_;
+  fftwf_execute_dft(plan_, reinterpret_cast<fftwf_complex*>(signals_.get()),
+                    reinterpret_cast<fftwf_complex*>(spectrum_.get()));
+  const std::complex<float>* z = spectrum_.get();
   const int half = size_ / 2;
   power_a[0] = z[0].real() * z[0].real();
   power_b[0] = z[0].imag() * z[0].imag();

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <complex>
+#include <memory>
 #include <span>
 
 struct fftw_plan_s;
@@ -22,22 +23,27 @@ struct fftwf_plan_s;
 
 namespace dancepro::audio {
 
+// Memory from fftw_malloc — SIMD-aligned, as FFTW's new-array execution requires of every buffer
+// a plan is executed on — returned with fftw_free.
+struct FftwFree {
+  void operator()(void* memory) const noexcept;
+};
+template <class T>
+using FftwBuffer = std::unique_ptr<T[], FftwFree>;
+
 class RealFft {
  public:
   // `size` ≥ 1 points; sizes with small prime factors are fastest.
   explicit RealFft(int size);
-  ~RealFft();
-  RealFft(const RealFft&) = delete;
-  RealFft& operator=(const RealFft&) = delete;
 
   int size() const { return size_; }
   int bins() const { return size_ / 2 + 1; }
 
   // The size() real samples that forward() transforms (and inverse() writes).
-  std::span<double> signal() { return {signal_, static_cast<std::size_t>(size_)}; }
+  std::span<double> signal() { return {signal_.get(), static_cast<std::size_t>(size_)}; }
   // The bins() complex coefficients that forward() writes (and inverse() reads).
   std::span<std::complex<double>> spectrum() {
-    return {spectrum_, static_cast<std::size_t>(bins())};
+    return {spectrum_.get(), static_cast<std::size_t>(bins())};
   }
 
   // spectrum()[k] = Σ_n signal()[n] · e^{−2πi·kn/size} (unnormalised). signal() is kept.
@@ -49,8 +55,8 @@ class RealFft {
 
  private:
   int size_;
-  double* signal_;
-  std::complex<double>* spectrum_;
+  FftwBuffer<double> signal_;
+  FftwBuffer<std::complex<double>> spectrum_;
   fftw_plan_s* forward_plan_;
   fftw_plan_s* inverse_plan_;
 };
@@ -59,15 +65,14 @@ class RealFftPair {
  public:
   // `size` ≥ 2 points, even.
   explicit RealFftPair(int size);
-  ~RealFftPair();
-  RealFftPair(const RealFftPair&) = delete;
-  RealFftPair& operator=(const RealFftPair&) = delete;
 
   int size() const { return size_; }
   int bins() const { return size_ / 2 + 1; }
 
   // The size() points of z: signal a in the real parts, signal b in the imaginary parts.
-  std::span<std::complex<float>> signals() { return {signals_, static_cast<std::size_t>(size_)}; }
+  std::span<std::complex<float>> signals() {
+    return {signals_.get(), static_cast<std::size_t>(size_)};
+  }
 
   // Transforms z and writes |A[k]|² and |B[k]|² for k < bins(), where, from Z = DFT(z),
   // A[k] = (Z[k] + conj Z[N−k])/2 and B[k] = (Z[k] − conj Z[N−k])/(2i) are the spectra of a and b.
@@ -76,8 +81,8 @@ class RealFftPair {
 
  private:
   int size_;
-  std::complex<float>* signals_;
-  std::complex<float>* spectrum_;
+  FftwBuffer<std::complex<float>> signals_;
+  FftwBuffer<std::complex<float>> spectrum_;
   fftwf_plan_s* plan_;
 };
 

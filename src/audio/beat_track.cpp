@@ -152,8 +152,11 @@ BeatTrack beat_track(std::span<const float> onset, double sample_rate, int hop,
   if (period < 2)  // below 2 frames the nearest predecessor would be the frame itself
     throw Error("beat_track: " + std::to_string(bpm) + " bpm gives a beat period under 2 frames");
 
+  // librosa's numba kernels have float32 and float64 loops; numpy's dispatch picks the float64
+  // ones because the beat period (from the float64 tempo) is float64, so the float32 normalised
+  // envelope is widened and the local score and DP run in float64 — except tightness, which both
+  // loops declare float32. (The goldens' beats are reproduced exactly this way.)
   const std::vector<double> local = local_score(normalized_onsets(onset), period);
-  // The numba kernel takes tightness as float32.
   const double tightness = static_cast<float>(options.tightness);
   const DpResult dp = beat_dp(local, period, tightness);
 

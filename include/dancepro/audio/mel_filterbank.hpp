@@ -7,10 +7,10 @@
 // each triangle by 2/(f_{i+2} − f_i), so that each band has unit area in Hz (approximately
 // constant energy per band); MelNorm::None leaves peaks at 1.
 //
-// Weights are float32 and computed in float64 with librosa's order of operations, so they are
-// librosa's bit for bit. Each band touches only a few consecutive bins, so the filterbank is
-// stored as one run of bins per band: applying it costs about 2·(n_fft/2 + 1) multiply-adds per
-// frame instead of n_mels·(n_fft/2 + 1).
+// Weights are computed in float64 with librosa's expressions and order of operations and stored
+// as float32, as librosa stores them. Each band touches only a few consecutive bins, so the
+// filterbank is stored as one run of bins per band: applying it costs about 2·(n_fft/2 + 1)
+// multiply-adds per frame instead of n_mels·(n_fft/2 + 1).
 #pragma once
 
 #include <vector>

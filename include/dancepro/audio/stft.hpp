@@ -11,7 +11,8 @@
 // windowed and transformed in float32, two frames per complex FFT (real_fft.hpp), which halves
 // the cost of the front end's largest step. On every golden case the mel power agrees with
 // librosa's to 1.2e-5 relative wherever it is above 1e-6 of its maximum (the parity bound is
-// 1e-4), and so does a frame of quiet noise next to a loud one (the pairing's worst case).
+// 1e-4); per bin, against float64 transforms, a frame of quiet noise paired with a loud one (the
+// pairing's worst case) stays within 3e-5.
 #pragma once
 
 #include <cstdint>

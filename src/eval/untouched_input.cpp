@@ -54,9 +54,7 @@ double dance_beat_align(const DancePositions& dance, std::span<const int> music_
 }  // namespace
 
 UntouchedInputMetrics evaluate_untouched_input(const DanceSet& set, const UntouchedInputOptions& options) {
-  if (set.amateurs.size() < 2 || set.professionals.size() < 2)
-    throw Error("untouched input: FID needs at least 2 amateur and 2 professional dances, got " +
-                std::to_string(set.amateurs.size()) + " and " + std::to_string(set.professionals.size()));
+  if (set.amateurs.empty()) throw Error("untouched input: no amateur dances to evaluate");
   UntouchedInputMetrics result;
   std::vector<std::int64_t> frames;
   std::vector<double> time_errors;
@@ -99,6 +97,9 @@ UntouchedInputMetrics evaluate_untouched_input(const DanceSet& set, const Untouc
   result.reference_count = set.professionals.size();
   result.joint_map = set.joint_map;
 
+  // A covariance needs two samples on each side: with fewer (one dance and its copies, as in the
+  // README's demo) the FIDs stay NaN and the report says why, while TE and PE still stand.
+  if (set.amateurs.size() < 2 || set.professionals.size() < 2) return result;
   const Eigen::MatrixXd kinetic = stack(amateur_features, &DanceFeatures::kinetic);
   const Eigen::MatrixXd kinetic_reference = stack(reference_features, &DanceFeatures::kinetic);
   result.fid_k = frechet_feature_distance(kinetic, kinetic_reference, options.fid_normalisation);

@@ -29,6 +29,7 @@ std::string spread_row(const std::string& label, double value, const Summary& s)
 
 // A FID value, or why it means nothing.
 std::string fid_text(double value, const std::vector<int>& unscalable) {
+  if (std::isnan(value)) return "n/a: needs at least 2 amateur and 2 professional dances";
   if (unscalable.empty()) return line("%9.4f", value);
   std::string dims;
   for (const int d : unscalable) {
@@ -136,7 +137,7 @@ std::string format_untouched_input_json(const AmateurManifest& manifest, const U
       {"metrics",
        {{"time_error", summary_json(metrics.time_error, metrics.time_error_spread)},
         {"pose_error", summary_json(metrics.pose_error, metrics.pose_error_spread)},
-        {"fid_k", metrics.fid_k},
+        {"fid_k", number_or_null(metrics.fid_k)},
         {"fid_k_unscalable_dimensions", metrics.fid_k_unscalable},
         {"fid_g", number_or_null(metrics.fid_g)},
         {"fid_g_unscalable_dimensions", metrics.fid_g_unscalable},

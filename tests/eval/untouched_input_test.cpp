@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 
 #include "amateur_val.hpp"
 #include "dancepro/audio/decode.hpp"
@@ -166,9 +168,19 @@ TEST(UntouchedInput, ProfessionalsAlignBetterWithTheBeatsThanTheirAmateurCopies)
   EXPECT_TRUE(std::isnan(evaluate_untouched_input(without_beats, without_fid_g()).beat_align));
 }
 
-TEST(UntouchedInput, NeedsTwoDancesOnEachSideForFid) {
+TEST(UntouchedInput, LeavesFidUndefinedWithFewerThanTwoDancesOnASide) {
   DanceSet set = amateur_val();
   set.amateurs.resize(1);
+  const UntouchedInputMetrics metrics = evaluate_untouched_input(set, without_fid_g());
+  EXPECT_TRUE(std::isnan(metrics.fid_k));
+  EXPECT_EQ(metrics.dances.size(), 1u);
+  EXPECT_DOUBLE_EQ(metrics.time_error, metrics.dances.front().time_error);
+  EXPECT_GT(metrics.pose_error, 0);
+}
+
+TEST(UntouchedInput, RejectsASetWithoutAmateurDances) {
+  DanceSet set = amateur_val();
+  set.amateurs.clear();
   EXPECT_THROW(evaluate_untouched_input(set, without_fid_g()), Error);
 }
 

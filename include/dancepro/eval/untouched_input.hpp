@@ -63,7 +63,8 @@ struct UntouchedInputMetrics {
   // music beats): the professional value is what timing-faithful dancing scores on these songs.
   double beat_align = std::numeric_limits<double>::quiet_NaN();
   double professional_beat_align = std::numeric_limits<double>::quiet_NaN();
-  double fid_k = 0;  // the amateur dances vs DanceSet::professionals
+  // The amateur dances vs DanceSet::professionals; NaN with fewer than 2 dances on either side.
+  double fid_k = std::numeric_limits<double>::quiet_NaN();
   double fid_g = std::numeric_limits<double>::quiet_NaN();  // NaN unless options.geometric
   // Feature dimensions that make the FID meaningless (frechet_distance.hpp,
   // unscalable_dimensions): FID_g relations that no reference dance shows, for instance.

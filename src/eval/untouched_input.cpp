@@ -99,6 +99,7 @@ UntouchedInputMetrics evaluate_untouched_input(const DanceSet& set, const Untouc
 
   // A covariance needs two samples on each side: with fewer (one dance and its copies, as in the
   // README's demo) the FIDs stay NaN and the report says why, while TE and PE still stand.
+  if (options.geometric) result.smpl_metres_per_unit = reference_features.front().metres_per_unit;
   if (set.amateurs.size() < 2 || set.professionals.size() < 2) return result;
   const Eigen::MatrixXd kinetic = stack(amateur_features, &DanceFeatures::kinetic);
   const Eigen::MatrixXd kinetic_reference = stack(reference_features, &DanceFeatures::kinetic);
@@ -109,7 +110,6 @@ UntouchedInputMetrics evaluate_untouched_input(const DanceSet& set, const Untouc
     const Eigen::MatrixXd geometric_reference = stack(reference_features, &DanceFeatures::geometric);
     result.fid_g = frechet_feature_distance(geometric, geometric_reference, options.fid_normalisation);
     result.fid_g_unscalable = unscalable_dimensions(geometric, geometric_reference, options.fid_normalisation);
-    result.smpl_metres_per_unit = reference_features.front().metres_per_unit;
   }
   return result;
 }

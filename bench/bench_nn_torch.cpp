@@ -2,12 +2,14 @@
 // training step rate (forward + loss + backward + Adam) in frames per second.
 //
 //   bench_nn_torch align-forward   [--frames 2878] [--total 3000] [--threads 2] [--reps 5]
+//   bench_nn_torch align-parts     (the same, per tower part: convs, transformer, affinity)
 //   bench_nn_torch enhance-forward [--frames 2880] [--total 2880] [--threads 1] [--reps 5]
 //   bench_nn_torch align-train     [--batch 4] [--total 1000] [--threads 2] [--reps 5]
 //   bench_nn_torch enhance-train   [--batch 4] [--total 1000] [--threads 2] [--reps 5]
 //   --device cpu|cuda (default cpu)
 //
-// Each prints the time of every repetition after one warm-up and the min / median / max.
+// Each prints the wall and CPU time of every repetition after one warm-up and their
+// min / median / max.
 // align-forward runs both encoders and the affinity over the whole padded [T̄, T̄] plus its
 // min–max normalisation, as the authors' test phase does.
 #include <ATen/CPUGeneratorImpl.h>
@@ -17,12 +19,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <functional>
 #include <vector>
 
 #include "dancepro/io/tool.hpp"
 #include "dancepro/nn/affinity.hpp"
 #include "dancepro/nn/align_net.hpp"
+#include "dancepro/nn/band_attention.hpp"
 #include "dancepro/nn/device.hpp"
 #include "dancepro/nn/enhance_net.hpp"
 #include "dancepro/nn/losses.hpp"
@@ -45,23 +49,35 @@ void synchronize(const c10::Device& device) {
   if (device.is_cuda()) torch::cuda::synchronize();
 }
 
-// Runs `step` once to warm up, then `reps` times; prints each time and the summary.
+struct Summary {
+  double min, median, max;
+};
+
+Summary summarise(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return {values.front(), values[values.size() / 2], values.back()};
+}
+
+// Runs `step` once to warm up, then `reps` times; prints each run's wall and process CPU time
+// (all threads; the stable figure on a shared machine) and the min / median / max of both.
 void time_it(const char* what, int reps, const c10::Device& device, double frames_per_step,
              const std::function<void()>& step) {
   step();
   synchronize(device);
-  std::vector<double> seconds;
+  std::vector<double> wall, cpu;
   for (int r = 0; r < reps; ++r) {
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
     step();
     synchronize(device);
-    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    std::printf("%s rep %d: %.4f s\n", what, r, seconds.back());
+    cpu.push_back(static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
+    wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    std::printf("%s rep %d: wall %.4f s, cpu %.4f s\n", what, r, wall.back(), cpu.back());
   }
-  std::sort(seconds.begin(), seconds.end());
-  const double median = seconds[seconds.size() / 2];
-  std::printf("%s: min %.4f s, median %.4f s, max %.4f s", what, seconds.front(), median, seconds.back());
-  if (frames_per_step > 0) std::printf(" (%.0f frames/s at the median)", frames_per_step / median);
+  const Summary w = summarise(wall), c = summarise(cpu);
+  std::printf("%s: wall min %.4f / median %.4f / max %.4f s; cpu min %.4f / median %.4f / max %.4f s",
+              what, w.min, w.median, w.max, c.min, c.median, c.max);
+  if (frames_per_step > 0) std::printf("; %.0f frames/s at the wall median", frames_per_step / w.median);
   std::printf("\n");
 }
 
@@ -82,6 +98,41 @@ void align_forward(const Options& o, const c10::Device& device) {
   time_it("align forward (encoders)", o.reps, device, 0, [&] { net(motion, music, padding); });
   time_it("align forward (encoders + affinity + min-max)", o.reps, device, 0, [&] {
     const auto latents = net(motion, music, padding);
+    dancepro::nn::minmax_normalise(dancepro::nn::affinity(latents.motion, latents.music));
+  });
+}
+
+// Where the alignment forward spends its time: each tower's convs and transformer alone.
+void align_parts(const Options& o, const c10::Device& device) {
+  const std::int64_t T = o.frames ? o.frames : 2878, total = o.total ? o.total : 3000;
+  AlignNet net(dancepro::nn::AlignNetConfig{});
+  net->to(device);
+  net->eval();
+  const torch::Tensor motion = torch::rand({1, 126, total}, device);
+  const torch::Tensor padding = padding_for(1, T, total, device);
+  torch::NoGradGuard no_grad;
+  auto& tower = net->motion_enc;
+  const auto convs = [&] {
+    torch::Tensor x = motion;
+    for (const auto& block : *tower->convs) x = block->as<dancepro::nn::ConvBlock>()->forward(x);
+    return x;
+  };
+  const torch::Tensor latent = convs().transpose(1, 2).contiguous();
+  time_it("motion convs", o.reps, device, 0, [&] { convs(); });
+  time_it("motion transformer", o.reps, device, 0,
+          [&] { tower->transformer(latent, tower->latent_band(), padding); });
+  const torch::Tensor q = torch::randn({1, 4, total, 32}, device);
+  time_it("band attention alone", o.reps, device, 0, [&] {
+    dancepro::nn::band_attention(q, q, q, tower->latent_band(), padding, 0.0, false);
+  });
+  const auto latents = net(motion, torch::randn({1, 80, total}, device), padding);
+  time_it("affinity in float64", o.reps, device, 0, [&] {
+    dancepro::nn::affinity(latents.motion, latents.music, torch::kFloat64);
+  });
+  time_it("affinity in float32", o.reps, device, 0, [&] {
+    dancepro::nn::affinity(latents.motion, latents.music, torch::kFloat32);
+  });
+  time_it("affinity + min-max", o.reps, device, 0, [&] {
     dancepro::nn::minmax_normalise(dancepro::nn::affinity(latents.motion, latents.music));
   });
 }
@@ -153,11 +204,14 @@ int main(int argc, char** argv) {
   app.add_option("--frames", o.frames, "real length T");
   app.add_option("--total", o.total, "padded length T-bar");
   app.add_option("--batch", o.batch, "batch size (training)");
+  bool show_config = false;
+  app.add_flag("--show-config", show_config, "print LibTorch's build configuration");
   struct Job {
     const char* name;
     void (*run)(const Options&, const c10::Device&);
   };
   const Job jobs[] = {{"align-forward", align_forward},
+                      {"align-parts", align_parts},
                       {"enhance-forward", enhance_forward},
                       {"align-train", align_train},
                       {"enhance-train", enhance_train}};
@@ -165,6 +219,7 @@ int main(int argc, char** argv) {
   return dancepro::io::run_tool(app, argc, argv, [&] {
     const c10::Device device = dancepro::nn::parse_device(o.device);
     std::printf("threads: %d\n", dancepro::nn::set_torch_threads(o.threads));
+    if (show_config) std::printf("%s\n", at::show_config().c_str());
     torch::manual_seed(0);
     for (const Job& job : jobs)
       if (app.got_subcommand(job.name)) job.run(o, device);

@@ -21,20 +21,31 @@ TEST(Affinity, EqualsTheBroadcastEuclideanDistance) {
   EXPECT_LT((d - broadcast_distance(motion, music)).abs().max().item<double>(), 1e-5);
 }
 
-TEST(Affinity, StaysAccurateForNearlyEqualLatents) {
-  // LayerNorm-sized latents (norm ≈ √128) a tiny step apart: the float64 accumulation keeps
-  // the distance to float32 rounding, where a float32 expansion would lose it.
-  const torch::Tensor music = torch::randn({1, 128, 20}).to(torch::kFloat64);
-  const torch::Tensor motion = music + 1e-4 * torch::randn({1, 128, 20}, torch::kFloat64);
+TEST(Affinity, IsAccurateForLayerNormSizedLatentsWithACommonOffset) {
+  // Latents of norm ≈ √128 around a shared offset of 5 (a LayerNorm bias): the centring keeps
+  // the float32 expansion close to the exact distances.
+  const torch::Tensor offset = torch::full({1, 128, 1}, 5.0, torch::kFloat64);
+  const torch::Tensor motion = torch::randn({1, 128, 300}, torch::kFloat64) + offset;
+  const torch::Tensor music = torch::randn({1, 128, 200}, torch::kFloat64) + offset;
   const torch::Tensor exact = broadcast_distance(motion, music);
   const torch::Tensor got = affinity(motion.to(torch::kFloat32), music.to(torch::kFloat32));
-  EXPECT_LT((got.to(torch::kFloat64) - exact).abs().max().item<double>(), 2e-6);
+  EXPECT_LT((got.to(torch::kFloat64) - exact).abs().max().item<double>(), 2e-5);
+}
+
+TEST(Affinity, InFloat64KeepsNearlyEqualLatentsApart) {
+  const torch::Tensor music = torch::randn({1, 128, 20}, torch::kFloat64);
+  const torch::Tensor motion = music + 1e-4 * torch::randn({1, 128, 20}, torch::kFloat64);
+  const torch::Tensor exact = broadcast_distance(motion, music);
+  const torch::Tensor got = affinity(motion, music, torch::kFloat64);
+  EXPECT_LT((got - exact).abs().max().item<double>(), 1e-9);
 }
 
 TEST(Affinity, ClampsRoundingBelowZero) {
   const torch::Tensor same = torch::randn({1, 128, 10}) * 30;
-  EXPECT_TRUE(torch::isfinite(affinity(same, same, torch::kFloat32)).all().item<bool>());
-  EXPECT_LT(affinity(same, same).diagonal(0, 1, 2).abs().max().item<double>(), 1e-3);
+  const torch::Tensor d = affinity(same, same);  // the diagonal's D² rounds around 0
+  EXPECT_TRUE(torch::isfinite(d).all().item<bool>());
+  EXPECT_GE(d.min().item<double>(), 0.0);
+  EXPECT_LT(affinity(same, same, torch::kFloat64).diagonal(0, 1, 2).abs().max().item<double>(), 1e-3);
 }
 
 TEST(MinMaxNormalise, BatchScopeUsesOneMinimumAndMaximum) {

@@ -74,5 +74,24 @@ TEST(AlignNet, BackpropagatesIntoEveryParameter) {
         << p.key();
 }
 
+TEST(AlignNet, RunsOnCudaAsOnTheCpu) {
+  if (!torch::cuda::is_available()) GTEST_SKIP() << "no CUDA device";
+  torch::manual_seed(6);
+  AlignNet net(AlignNetConfig{});
+  net->eval();
+  const torch::Tensor motion = torch::rand({2, 126, 192}), music = torch::randn({2, 80, 192});
+  const torch::Tensor padding = testing::padding_from_lengths({192, 120}, 192);
+  const AlignLatents cpu = net(motion, music, padding);
+  net->to(torch::kCUDA);
+  const AlignLatents gpu = net(motion.cuda(), music.cuda(), padding.cuda());
+  // TF32 convolutions on the GPU round to about 1e-3 of the LayerNorm-sized outputs.
+  EXPECT_LT((gpu.motion.cpu() - cpu.motion).abs().max().item<double>(), 2e-2);
+  EXPECT_LT((gpu.music.cpu() - cpu.music).abs().max().item<double>(), 2e-2);
+  net->train();
+  const AlignLatents out = net(motion.cuda(), music.cuda(), padding.cuda());
+  (out.motion.sum() + out.music.pow(2).sum()).backward();
+  for (const auto& p : net->parameters()) EXPECT_TRUE(torch::isfinite(p.grad()).all().item<bool>());
+}
+
 }  // namespace
 }  // namespace dancepro::nn

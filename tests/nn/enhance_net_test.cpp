@@ -62,6 +62,22 @@ TEST(EnhanceNet, RejectsAnAlignmentAtFullResolution) {
   EXPECT_THROW(net(torch::randn({1, 60, 160}), torch::eye(160).unsqueeze(0), torch::Tensor()), Error);
 }
 
+TEST(EnhanceNet, RunsOnCudaAsOnTheCpu) {
+  if (!torch::cuda::is_available()) GTEST_SKIP() << "no CUDA device";
+  torch::manual_seed(8);
+  EnhanceNet net(EnhanceNetConfig{});
+  net->eval();
+  const std::int64_t T = 100, total = 224;
+  const torch::Tensor directions = torch::randn({1, 60, total});
+  const torch::Tensor alignment = pool_alignment(stage_two_alignment(T, total), kStrides);
+  const torch::Tensor padding = testing::padding_from_lengths({T}, total);
+  const torch::Tensor cpu = net(directions, alignment, padding);
+  net->to(torch::kCUDA);
+  const torch::Tensor gpu = net(directions.cuda(), alignment.cuda(), padding.cuda()).cpu();
+  // TF32 convolutions on the GPU round to about 1e-3 of the outputs.
+  EXPECT_LT((gpu - cpu).abs().max().item<double>(), 2e-2 * cpu.abs().max().item<double>());
+}
+
 TEST(PoolAlignment, KeepsColumnSums) {
   const torch::Tensor w = stage_two_alignment(50, 64);
   const torch::Tensor pooled = pool_alignment(w, kStrides);

@@ -9,13 +9,15 @@ namespace dancepro::nn {
 
 // D[b, i, j] = ‖f_K(b, :, i) − f_G(b, :, j)‖₂: rows are motion frames, columns music frames.
 // motion: [B, d, Tm], music: [B, d, Ta] → [B, Tm, Ta] in motion's dtype.
-// Computed as sqrt(max(0, ‖a‖² + ‖b‖² − 2 a·b)) with one batched matmul, O(B·T²) memory (the
-// authors broadcast a [B, T, T, d] difference: two 4.2 GB tensors at T = 2,878). The expansion
-// cancels digits when a ≈ b, so by default it accumulates in float64 (exact to float32 rounding
-// of the result); pass torch::kFloat32 to trade that for speed. Not meant for autograd (the
-// square root has no finite derivative at 0).
+// Computed as sqrt(max(0, ‖a‖² + ‖b‖² − 2 a·b)) with one batched matmul after removing the
+// latents' common per-channel mean, in O(B·T²) memory (the authors broadcast a [B, T, T, d]
+// difference: two 4.2 GB tensors at T = 2,878). In float32 (the default, the authors' dtype) the
+// expansion rounds D² to about 1e−7·(‖a‖² + ‖b‖²): D is exact to ~1e−5 where it is of the size
+// of the latents, but a near-zero distance only to ~3e−4·‖a‖. Pass torch::kFloat64 to
+// accumulate in double (about 2× the time on the CPU) when small distances must be exact.
+// Not meant for autograd (the square root has no finite derivative at 0).
 torch::Tensor affinity(const torch::Tensor& motion, const torch::Tensor& music,
-                       torch::ScalarType accumulate = torch::kFloat64);
+                       torch::ScalarType accumulate = torch::kFloat32);
 
 enum class MinMaxScope {
   Batch,  // one min and one max over the whole [B, Tm, Ta] tensor, padding included (the authors)

@@ -1,5 +1,6 @@
-# Alignment stage (DESIGN §5.4, §5.6). The model section is dump_config of nn::align_net_schema:
-# the authors' network at its defaults. Data and optimiser sections come with the training tools.
+# Alignment stage (DESIGN §5.4, §5.6), as `train-align --dump-config` prints it: the authors' network
+# (model: nn::align_net_schema) and schedule (loss, data, optimiser, training: train::align_training_schema).
+# Override any key on the command line: train-align --config configs/align.yaml --run-dir DIR key=value ...
 model:
   motion_enc:
     # input channels (126 motion features); must match the features
@@ -53,3 +54,57 @@ model:
   use_convs: true
   # false: the convs alone (the authors' isConv alone)
   use_transformer: true
+loss:
+  # weight of the triplet loss
+  corr_w: 1.0
+  # triplet margin (nn.TripletMarginLoss)
+  margin: 1.0
+  # triplet distance epsilon
+  eps: 9.9999999999999995e-07
+data:
+  # training cache (make-cache), a safetensors file
+  train: .device/cache/train.safetensors
+  # validation cache
+  val: .device/cache/val.safetensors
+  # frames per training pair: padded or cropped to this (the authors: 3000)
+  total_length: 3000
+  # crop longer pairs at a random offset per epoch (false: keep their start)
+  random_crop: true
+  # train on at most this many professional dances, spread evenly (0: all)
+  max_dances: 0
+  # amateur copies per professional dance (0: all, the authors: 4)
+  max_copies: 0
+  # validate on at most this many copies, spread evenly (0: all)
+  max_val_copies: 0
+optimiser:
+  # Adam learning rate (no schedule)
+  lr: 0.0001
+  # Adam beta1
+  beta1: 0.90000000000000002
+  # Adam beta2
+  beta2: 0.999
+  # Adam epsilon
+  eps: 1e-08
+  # L2 penalty (the authors: none)
+  weight_decay: 0.0
+training:
+  # epochs over the training pairs
+  epochs: 400
+  # pairs per step (the last batch may be smaller)
+  batch_size: 64
+  # seeds the weights, data order, crops, dropout and triplet negatives
+  seed: 0
+  # epochs between validations (0: only after the last epoch)
+  validate_every: 20
+  # seconds between 'last' checkpoints inside an epoch
+  checkpoint_every_s: 600.0
+  # stop cleanly with a checkpoint after this many seconds; resume later (0: none)
+  time_limit_s: 0.0
+  # stop cleanly with a checkpoint after this many steps of this process (0: none)
+  stop_after_steps: 0
+  # cpu, cuda or cuda:N
+  device: cpu
+  # LibTorch intra-op threads (0: all cores)
+  threads: 0
+  # bf16 autocast of the forward pass on CUDA
+  bf16: true

@@ -1,3 +1,12 @@
 # Sources of the data module (headers in include/dancepro/data/).
 target_sources(dancepro_torch PRIVATE
+  alignment.cpp
+  amateur_recipe.cpp
+  augment_output.cpp
+  batch.cpp
+  cache.cpp
+  dance_set.cpp
+  music_features.cpp
+  octahedral.cpp
+  training_set.cpp
 )

@@ -1,3 +1,15 @@
 # Sources of the train module (headers in include/dancepro/train/).
 target_sources(dancepro_torch PRIVATE
+  align_training.cpp
+  alignment_paths.cpp
+  autocast.cpp
+  batch_prefetcher.cpp
+  checkpoint.cpp
+  enhance_training.cpp
+  epoch_loop.cpp
+  metrics_log.cpp
+  run_directory.cpp
+  run_setup.cpp
+  training_config.cpp
+  validation.cpp
 )

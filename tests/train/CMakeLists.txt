@@ -1,3 +1,19 @@
-# Tests of the train module, one file per source file of src/train/.
+# Tests of the train module, one file per source file of src/train/, plus tiny_runs (made-up
+# dances and networks small enough to overfit in a second) and the data tests' helpers.
 dancepro_test_suite(train TORCH SOURCES
+  align_training_test.cpp
+  alignment_paths_test.cpp
+  autocast_test.cpp
+  batch_prefetcher_test.cpp
+  checkpoint_test.cpp
+  enhance_training_test.cpp
+  epoch_loop_test.cpp
+  metrics_log_test.cpp
+  run_directory_test.cpp
+  run_setup_test.cpp
+  training_config_test.cpp
+  validation_test.cpp
+  tiny_runs.cpp
+  ../data/amateur_val_set.cpp
+  ../data/synthetic_dances.cpp
 )

@@ -1,0 +1,58 @@
+// The command line the two training tools share (tools/train-align.cpp, tools/train-enhance.cpp):
+//   TOOL --config FILE.yaml --run-dir DIR [key=value ...]   a new run
+//   TOOL --resume DIR [key=value ...]                        continue it exactly where it stopped
+//   TOOL --dump-config                                       the commented reference config
+// --device and --threads are short for the training.device and training.threads overrides.
+// Exit status: 0 when the schedule is done, kExitStopped when a time or step limit stopped the
+// run cleanly (resume it), 2 for bad input (io::run_tool).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "dancepro/io/config.hpp"
+#include "dancepro/io/tool.hpp"
+#include "dancepro/train/epoch_loop.hpp"
+#include "dancepro/train/run_directory.hpp"
+
+namespace dancepro::train {
+
+inline constexpr int kExitStopped = 75;  // sysexits' EX_TEMPFAIL: try again (--resume)
+
+template <class Config>
+int run_training_tool(int argc, char** argv, const std::string& description,
+                      io::ConfigSchema (*schema_of)(Config&), void (*check)(const Config&),
+                      LoopEnd (*train)(const Config&, const std::string&, const RunDirectory&, bool)) {
+  CLI::App app{description + "\nA run directory keeps config.yaml, metrics.csv, last/best checkpoints and "
+                             "model.safetensors; exit " + std::to_string(kExitStopped) +
+               " means stopped by training.time_limit_s or stop_after_steps: continue with --resume."};
+  std::string config_file, run_dir, resume_dir, device;
+  int threads = -1;
+  std::vector<std::string> overrides;
+  bool dump = false;
+  app.add_option("--config", config_file, "YAML config (keys left out keep the authors' defaults)");
+  app.add_option("--run-dir", run_dir, "folder for a new run");
+  app.add_option("--resume", resume_dir, "continue the run in this folder exactly where it stopped");
+  app.add_flag("--dump-config", dump, "print the commented reference config and exit");
+  app.add_option("--device", device, "cpu, cuda or cuda:N (training.device)");
+  app.add_option("--threads", threads, "LibTorch CPU threads, 0: all cores (training.threads)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("overrides", overrides, "key=value overrides, e.g. training.epochs=10 training.device=cuda");
+  return io::run_tool(app, argc, argv, [&] {
+    Config config;
+    const io::ConfigSchema schema = schema_of(config);
+    if (dump) {
+      std::cout << io::dump_config(schema);
+      return 0;
+    }
+    if (!device.empty()) overrides.push_back("training.device=" + device);
+    if (threads >= 0) overrides.push_back("training.threads=" + std::to_string(threads));
+    const RunStart start = start_run(schema, config_file, run_dir, resume_dir, overrides, [&] { check(config); });
+    return train(config, start.config_yaml, start.run, start.resume) == LoopEnd::Finished ? 0 : kExitStopped;
+  });
+}
+
+}  // namespace dancepro::train

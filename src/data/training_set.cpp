@@ -1,0 +1,116 @@
+#include "dancepro/data/training_set.hpp"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <map>
+
+#include "dancepro/data/music_features.hpp"
+#include "dancepro/io/error.hpp"
+#include "dancepro/motion/bone_directions.hpp"
+#include "dancepro/motion/motion_features.hpp"
+#include "parallel_for.hpp"
+
+namespace dancepro::data {
+namespace {
+
+motion::BoneLengths bone_lengths_of(const ProfessionalDance& p) {
+  motion::BoneLengths lengths{};
+  for (int b = 0; b < kBoneCount; ++b) lengths[b + 1] = p.bone_lengths[b];
+  return lengths;
+}
+
+std::vector<float> motion_features_of(const AmateurCopy& copy, const ProfessionalDance& p) {
+  const int frames = p.frames;
+  std::vector<Eigen::Vector3d> directions(static_cast<std::size_t>(frames) * kBoneCount);
+  for (std::size_t i = 0; i < directions.size(); ++i)
+    directions[i] = Eigen::Vector3f(&copy.directions[3 * i]).cast<double>();
+  std::vector<Eigen::Vector3d> positions = motion::positions_from_directions(directions, bone_lengths_of(p));
+  for (int t = 0; t < frames; ++t) {
+    const Eigen::Vector3d root = Eigen::Vector3f(&copy.root_positions[3 * t]).cast<double>();
+    for (int j = 0; j < motion::kCanonicalJointCount; ++j) positions[t * motion::kCanonicalJointCount + j] += root;
+  }
+  const std::vector<double> features = motion::motion_features(positions);
+  return {features.begin(), features.end()};
+}
+
+}  // namespace
+
+void make_missing_amateurs(DanceSet& set, int threads) {
+  parallel_for(static_cast<int>(set.amateurs.size()), threads, [&](int i) {
+    AmateurCopy& a = set.amateurs[i];
+    if (a.directions.empty() && a.recipe)
+      resynthesise_amateur(set.professionals.at(a.professional), *a.recipe, a);
+  });
+}
+
+int TrainingSet::frames(int example) const {
+  return dances.professionals[dances.amateurs[example].professional].frames;
+}
+
+TrainingSet prepare_training_set(DanceSet dances, int threads) {
+  TrainingSet set;
+  set.dances = std::move(dances);
+  DanceSet& d = set.dances;
+  const int copies = static_cast<int>(d.amateurs.size());
+  const int pros = static_cast<int>(d.professionals.size());
+  for (const auto& p : d.professionals)
+    if (d.find_song(p.song) < 0) throw Error("dance '" + p.name + "': its song '" + p.song + "' is not in the set");
+  set.music.resize(pros);
+  set.motion_features.resize(copies);
+  set.gt_alignment.resize(copies);
+  parallel_for(pros, threads, [&](int i) {
+    const ProfessionalDance& p = d.professionals[i];
+    set.music[i] = dance_music_features(d.songs[d.find_song(p.song)], p.frames, d.music_preset);
+  });
+  parallel_for(copies, threads, [&](int i) {
+    AmateurCopy& a = d.amateurs[i];
+    if (a.professional < 0 || a.professional >= pros) throw Error("copy '" + a.name + "' has no professional dance");
+    const ProfessionalDance& p = d.professionals[a.professional];
+    if (a.directions.empty() && a.recipe) resynthesise_amateur(p, *a.recipe, a);
+    const auto frames = static_cast<std::size_t>(p.frames);
+    if (a.directions.size() != frames * kDirectionChannels || a.root_positions.size() != frames * 3 ||
+        a.gt_index.size() != frames)
+      throw Error("copy '" + a.name + "' does not have the " + std::to_string(frames) + " frames of its professional");
+    set.motion_features[i] = motion_features_of(a, p);
+    set.gt_alignment[i] = gt_alignment(a.gt_index);
+  });
+  return set;
+}
+
+DanceSet select_subset(DanceSet set, int max_dances, int max_copies) {
+  const int n = static_cast<int>(set.professionals.size());
+  std::vector<int> keep;  // old professional indices, in order
+  if (max_dances <= 0 || max_dances >= n) {
+    for (int i = 0; i < n; ++i) keep.push_back(i);
+  } else {
+    for (int k = 0; k < max_dances; ++k) keep.push_back(static_cast<int>(static_cast<long>(k) * n / max_dances));
+  }
+  std::map<int, int> renumber;
+  DanceSet out;
+  out.music_preset = set.music_preset;
+  for (const int i : keep) {
+    renumber[i] = static_cast<int>(out.professionals.size());
+    out.professionals.push_back(std::move(set.professionals[i]));
+  }
+  std::vector<AmateurCopy> copies;
+  for (auto& a : set.amateurs)
+    if (renumber.count(a.professional)) copies.push_back(std::move(a));
+  std::stable_sort(copies.begin(), copies.end(), [](const AmateurCopy& x, const AmateurCopy& y) { return x.copy < y.copy; });
+  std::map<int, int> taken;
+  for (auto& a : copies) {
+    if (max_copies > 0 && taken[a.professional] >= max_copies) continue;
+    ++taken[a.professional];
+    a.professional = renumber[a.professional];
+    out.amateurs.push_back(std::move(a));
+  }
+  std::stable_sort(out.amateurs.begin(), out.amateurs.end(), [](const AmateurCopy& x, const AmateurCopy& y) {
+    return x.professional != y.professional ? x.professional < y.professional : x.copy < y.copy;
+  });
+  for (auto& s : set.songs) {
+    const bool used = std::any_of(out.professionals.begin(), out.professionals.end(), [&](const ProfessionalDance& p) { return p.song == s.song; });
+    if (used) out.songs.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace dancepro::data

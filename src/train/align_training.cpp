@@ -1,0 +1,97 @@
+#include "dancepro/train/align_training.hpp"
+
+#include <torch/torch.h>
+
+#include <cstdio>
+
+#include "dancepro/data/batch.hpp"
+#include "dancepro/nn/losses.hpp"
+#include "dancepro/nn/network_file.hpp"
+#include "dancepro/train/alignment_paths.hpp"
+#include "dancepro/train/autocast.hpp"
+#include "dancepro/train/batch_prefetcher.hpp"
+#include "dancepro/train/run_setup.hpp"
+#include "dancepro/train/validation.hpp"
+
+namespace dancepro::train {
+
+LoopEnd train_alignment(const AlignTrainingConfig& config, const std::string& config_yaml,
+                        const RunDirectory& run, bool resume) {
+  const auto started = std::chrono::steady_clock::now();  // time_limit_s counts loading too
+  validate(config);
+  const c10::Device device = start_training(config.training);
+  const StageData data = load_stage_data(config.data, config.training.threads);
+
+  nn::AlignNet net(config.model);
+  net->to(device);
+  const auto optimiser = make_optimiser(net->parameters(), config.optimiser);
+  // The triplet negatives have their own generator (nn::triplet_alignment_loss), so that they
+  // do not depend on how many numbers dropout drew.
+  at::Generator negatives = at::detail::createCPUGenerator(static_cast<std::uint64_t>(config.training.seed) + 1);
+
+  LoopContext context;
+  context.model = net.ptr().get();
+  context.optimizer = optimiser.get();
+  context.generators = default_generators(device);
+  context.generators.emplace_back("triplet.negatives", negatives);
+  context.run = run;
+  context.config_yaml = config_yaml;
+  context.schedule = config.training;
+  context.save_model = [&] { nn::save_align_net(net, config.model, run.model()); };
+  context.started = started;
+
+  MetricsLog log(run.metrics());
+  TrainingProgress progress = restore_progress(context, "align", resume, device, log);
+
+  const auto& schedule = config.training;
+  const int examples = data.train.size();
+  const std::int64_t batches = (examples + schedule.batch_size - 1) / schedule.batch_size;
+  BatchPrefetcher prefetcher(
+      [&, batch_threads = device.is_cuda() ? 8 : 1](std::int64_t epoch, std::int64_t b) {
+        const data::BatchPlan plan = data::plan_batch(data.train, static_cast<std::uint64_t>(schedule.seed), epoch, b,
+                                                      schedule.batch_size, config.data.total_length, config.data.random_crop);
+        data::BatchRequest request = data::align_request(config.data.total_length);
+        request.threads = batch_threads;
+        return data::make_batch(data.train, plan.examples, plan.windows, request);
+      },
+      batches);
+
+  StageHooks hooks;
+  hooks.stage = "align";
+  hooks.end_epoch = schedule.epochs;
+  hooks.batches_per_epoch = batches;
+  hooks.train_batch = [&](std::int64_t epoch, std::int64_t b) -> NamedValues {
+    const data::Batch batch = prefetcher.get(epoch, b);
+    optimiser->zero_grad();
+    torch::Tensor loss;
+    {
+      AutocastScope autocast(device, schedule.bf16);
+      const nn::AlignLatents latents =
+          net->forward(batch.motion_features.to(device), batch.music.to(device), batch.padding.to(device));
+      loss = config.loss.corr_w * nn::triplet_alignment_loss(latents.motion.to(torch::kFloat32), latents.music.to(torch::kFloat32),
+                                                             batch.anchors.to(device), negatives,
+                                                             {.margin = config.loss.margin, .eps = config.loss.eps});
+    }
+    loss.backward();
+    optimiser->step();
+    return {{"loss", loss.item<double>()}, {"frames", static_cast<double>(batch.real_frames)}};
+  };
+  if (data.val.size() > 0) {
+    hooks.validate = [&]() -> NamedValues {
+      const DtwPlace dtw = parse_dtw_place("auto", device);
+      const auto paths = predict_paths(net, data.val, device, schedule.bf16, dtw, "validation");
+      return {{"val_time_error", mean_time_error(paths, data.val)}};
+    };
+  }
+
+  const LoopEnd end = run_epochs(hooks, context, progress, log);
+  if (end == LoopEnd::Stopped)
+    std::fprintf(stderr, "stopped at epoch %lld, batch %lld: continue with --resume %s\n",
+                 static_cast<long long>(progress.epoch), static_cast<long long>(progress.next_batch), run.root.c_str());
+  else
+    std::fprintf(stderr, "done: best val TimeError %.3f at epoch %lld; model %s\n", progress.best_score,
+                 static_cast<long long>(progress.best_epoch), run.model().c_str());
+  return end;
+}
+
+}  // namespace dancepro::train

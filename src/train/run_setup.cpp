@@ -1,0 +1,72 @@
+#include "dancepro/train/run_setup.hpp"
+
+#include <torch/torch.h>
+
+#include <cstdio>
+
+#include "dancepro/data/cache.hpp"
+#include "dancepro/nn/device.hpp"
+#include "dancepro/train/validation.hpp"
+
+namespace dancepro::train {
+namespace {
+
+// Every k-th copy so that `max` copies remain, in the set's order (0: all).
+data::DanceSet spread_copies(data::DanceSet set, int max) {
+  const int n = static_cast<int>(set.amateurs.size());
+  if (max <= 0 || max >= n) return set;
+  std::vector<data::AmateurCopy> kept;
+  for (int k = 0; k < max; ++k) kept.push_back(std::move(set.amateurs[static_cast<long>(k) * n / max]));
+  set.amateurs = std::move(kept);
+  return set;
+}
+
+}  // namespace
+
+c10::Device start_training(const ScheduleConfig& schedule) {
+  const c10::Device device = nn::parse_device(schedule.device);
+  const int threads = nn::set_torch_threads(schedule.threads);
+  torch::manual_seed(static_cast<std::uint64_t>(schedule.seed));
+  std::fprintf(stderr, "training on %s with %d CPU thread%s, seed %lld\n", device.str().c_str(),
+               threads, threads == 1 ? "" : "s", static_cast<long long>(schedule.seed));
+  return device;
+}
+
+StageData load_stage_data(const DataConfig& config, int threads) {
+  StageData data;
+  data.train = data::prepare_training_set(
+      data::select_subset(data::read_cache(config.train), config.max_dances, config.max_copies), threads);
+  std::int64_t frames = 0;
+  for (int e = 0; e < data.train.size(); ++e) frames += data.train.frames(e);
+  std::fprintf(stderr, "train: %d copies of %zu dances, %lld frames (%s)\n", data.train.size(),
+               data.train.dances.professionals.size(), static_cast<long long>(frames), config.train.c_str());
+  if (!config.val.empty()) {
+    data.val = data::prepare_training_set(spread_copies(data::read_cache(config.val), config.max_val_copies), threads);
+    std::fprintf(stderr, "val: %d copies; untouched input: TimeError %.3f frames, PoseError %.4f (%s)\n",
+                 data.val.size(), input_time_error(data.val), input_pose_error(data.val), config.val.c_str());
+  }
+  return data;
+}
+
+TrainingProgress restore_progress(LoopContext& context, const std::string& first_stage, bool resume,
+                                  const c10::Device& device, MetricsLog& log) {
+  TrainingProgress progress;
+  progress.stage = first_stage;
+  if (resume && std::filesystem::exists(context.run.last_checkpoint())) {
+    progress = load_checkpoint(context.run.last_checkpoint(), *context.model, *context.optimizer, context.generators, device);
+    std::fprintf(stderr, "resuming %s (%s) at epoch %lld, batch %lld (step %lld)\n", context.run.root.c_str(),
+                 progress.stage.c_str(), static_cast<long long>(progress.epoch),
+                 static_cast<long long>(progress.next_batch), static_cast<long long>(progress.step));
+  }
+  log.resume(progress.epoch);
+  return progress;
+}
+
+std::unique_ptr<torch::optim::Adam> make_optimiser(std::vector<torch::Tensor> parameters,
+                                                   const OptimiserConfig& config) {
+  torch::optim::AdamOptions options(config.lr);
+  options.betas({config.beta1, config.beta2}).eps(config.eps).weight_decay(config.weight_decay);
+  return std::make_unique<torch::optim::Adam>(std::move(parameters), options);
+}
+
+}  // namespace dancepro::train

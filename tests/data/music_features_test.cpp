@@ -1,0 +1,68 @@
+#include "dancepro/data/music_features.hpp"
+
+#include <gtest/gtest.h>
+
+#include "dancepro/audio/music_features.hpp"
+#include "dancepro/io/error.hpp"
+#include "support/test_paths.hpp"
+
+namespace dancepro::data {
+namespace {
+
+const audio::Audio& song() {
+  static const audio::Audio a = audio::decode_audio(test::shared_dir() / "data/aistpp/music/mBR0.mp3");
+  return a;
+}
+
+float max_difference(const std::vector<float>& a, const audio::Spectrogram& b, Eigen::Index columns) {
+  float worst = 0;
+  for (Eigen::Index t = 0; t < columns; ++t)
+    for (int band = 0; band < kMelBands; ++band)
+      worst = std::max(worst, std::abs(a[t * kMelBands + band] - b(band, t)));
+  return worst;
+}
+
+// The exact preset: a dance's input cut from the song-level dB is the audio module's own.
+TEST(MusicFeatures, ExactPresetDanceInputEqualsTheAudioModules) {
+  const audio::FeaturePreset preset = audio::exact_preset();
+  const SongFeatures whole = song_features("mBR0", song(), preset);
+  EXPECT_EQ(whole.values.size(), static_cast<std::size_t>(whole.frames) * kMelBands);
+  for (const int frames : {480, 720, 1500}) {
+    const auto mine = dance_music_features(whole, frames, preset);
+    const auto reference = audio::music_features_for_dance(song(), preset, frames);
+    ASSERT_EQ(reference.cols(), frames);
+    EXPECT_LT(max_difference(mine, reference, frames), 1e-6f) << frames << " frames";
+  }
+}
+
+// A dance longer than its song continues in silence, as music_features_for_dance does.
+TEST(MusicFeatures, PastTheSongsEndIsSilence) {
+  const audio::FeaturePreset preset = audio::exact_preset();
+  const SongFeatures whole = song_features("mBR0", song(), preset);
+  const int frames = whole.frames + 200;
+  EXPECT_LT(max_difference(dance_music_features(whole, frames, preset),
+                           audio::music_features_for_dance(song(), preset, frames), frames), 1e-6f);
+}
+
+// The official preset cuts the signal itself: only the last column of the cut (and the copies
+// the tail repetition makes of it) may differ; with the clip normalisation off, every other
+// column is identical.
+TEST(MusicFeatures, OfficialPresetDiffersOnlyInTheCutsLastColumn) {
+  audio::FeaturePreset preset = audio::official_preset();
+  preset.clip.normalize = false;
+  const SongFeatures whole = song_features("mBR0", song(), preset);
+  const int frames = 600;  // ≤ 736: the cut has exactly `frames` columns, no tail repetition
+  const auto mine = dance_music_features(whole, frames, preset);
+  const auto reference = audio::music_features_for_dance(song(), preset, frames);
+  // dB values up to ~100 in magnitude: a few float32 ulps of the FFT's rounding.
+  EXPECT_LT(max_difference(mine, reference, frames - 1), 2e-5f);
+}
+
+TEST(MusicFeatures, RejectsAPresetWithAnotherBandCount) {
+  audio::FeaturePreset preset = audio::exact_preset();
+  preset.mel.n_mels = 64;
+  EXPECT_THROW(song_features("mBR0", song(), preset), Error);
+}
+
+}  // namespace
+}  // namespace dancepro::data

@@ -86,30 +86,43 @@ torch::Tensor padding_for(std::int64_t batch, std::int64_t frames, std::int64_t 
   return dancepro::nn::padding_mask(torch::full({batch}, frames, torch::kLong), total).to(device);
 }
 
-void align_forward(const Options& o, const c10::Device& device) {
-  const std::int64_t T = o.frames ? o.frames : 2878, total = o.total ? o.total : 3000;
-  AlignNet net(dancepro::nn::AlignNetConfig{});
+// A network of the authors' default sizes on `device`, in training or eval mode.
+template <class Net, class Config>
+Net default_network(const c10::Device& device, bool train) {
+  Net net(Config{});
   net->to(device);
-  net->eval();
-  const torch::Tensor motion = torch::rand({1, 126, total}, device);
-  const torch::Tensor music = torch::randn({1, 80, total}, device);
-  const torch::Tensor padding = padding_for(1, T, total, device);
+  net->train(train);
+  return net;
+}
+
+// Random alignment-network inputs: [batch, 126 | 80, total], `frames` real.
+struct AlignInputs {
+  torch::Tensor motion, music, padding;
+};
+AlignInputs align_inputs(std::int64_t batch, std::int64_t frames, std::int64_t total,
+                         const c10::Device& device) {
+  return {torch::rand({batch, 126, total}, device), torch::randn({batch, 80, total}, device),
+          padding_for(batch, frames, total, device)};
+}
+
+void align_forward(const Options& o, const c10::Device& device) {
+  auto net = default_network<AlignNet, dancepro::nn::AlignNetConfig>(device, false);
+  const AlignInputs in = align_inputs(1, o.frames ? o.frames : 2878, o.total ? o.total : 3000, device);
   torch::NoGradGuard no_grad;
-  time_it("align forward (encoders)", o.reps, device, 0, [&] { net(motion, music, padding); });
+  time_it("align forward (encoders)", o.reps, device, 0, [&] { net(in.motion, in.music, in.padding); });
   time_it("align forward (encoders + affinity + min-max)", o.reps, device, 0, [&] {
-    const auto latents = net(motion, music, padding);
+    const auto latents = net(in.motion, in.music, in.padding);
     dancepro::nn::minmax_normalise(dancepro::nn::affinity(latents.motion, latents.music));
   });
 }
 
 // Where the alignment forward spends its time: each tower's convs and transformer alone.
 void align_parts(const Options& o, const c10::Device& device) {
-  const std::int64_t T = o.frames ? o.frames : 2878, total = o.total ? o.total : 3000;
-  AlignNet net(dancepro::nn::AlignNetConfig{});
-  net->to(device);
-  net->eval();
-  const torch::Tensor motion = torch::rand({1, 126, total}, device);
-  const torch::Tensor padding = padding_for(1, T, total, device);
+  const std::int64_t total = o.total ? o.total : 3000;
+  auto net = default_network<AlignNet, dancepro::nn::AlignNetConfig>(device, false);
+  const AlignInputs in = align_inputs(1, o.frames ? o.frames : 2878, total, device);
+  const torch::Tensor& motion = in.motion;
+  const torch::Tensor& padding = in.padding;
   torch::NoGradGuard no_grad;
   auto& tower = net->motion_enc;
   const auto convs = [&] {
@@ -125,7 +138,7 @@ void align_parts(const Options& o, const c10::Device& device) {
   time_it("band attention alone", o.reps, device, 0, [&] {
     dancepro::nn::band_attention(q, q, q, tower->latent_band(), padding, 0.0, false);
   });
-  const auto latents = net(motion, torch::randn({1, 80, total}, device), padding);
+  const auto latents = net(motion, in.music, padding);
   time_it("affinity in float64", o.reps, device, 0, [&] {
     dancepro::nn::affinity(latents.motion, latents.music, torch::kFloat64);
   });
@@ -139,9 +152,7 @@ void align_parts(const Options& o, const c10::Device& device) {
 
 void enhance_forward(const Options& o, const c10::Device& device) {
   const std::int64_t T = o.frames ? o.frames : 2880, total = o.total ? o.total : 2880;
-  EnhanceNet net(dancepro::nn::EnhanceNetConfig{});
-  net->to(device);
-  net->eval();
+  auto net = default_network<EnhanceNet, dancepro::nn::EnhanceNetConfig>(device, false);
   const torch::Tensor directions = torch::randn({1, 60, total}, device);
   const torch::Tensor alignment =
       torch::eye(total / net->downsampling(), device).unsqueeze(0);  // pooled identity
@@ -152,18 +163,14 @@ void enhance_forward(const Options& o, const c10::Device& device) {
 
 void align_train(const Options& o, const c10::Device& device) {
   const std::int64_t total = o.total ? o.total : 1000, B = o.batch;
-  AlignNet net(dancepro::nn::AlignNetConfig{});
-  net->to(device);
-  net->train();
+  auto net = default_network<AlignNet, dancepro::nn::AlignNetConfig>(device, true);
   torch::optim::Adam adam(net->parameters(), torch::optim::AdamOptions(1e-4));
-  const torch::Tensor motion = torch::rand({B, 126, total}, device);
-  const torch::Tensor music = torch::randn({B, 80, total}, device);
-  const torch::Tensor padding = padding_for(B, total, total, device);
+  const AlignInputs in = align_inputs(B, total, total, device);
   const torch::Tensor anchors = torch::arange(total, torch::kLong).expand({B, total}).contiguous();
   at::Generator generator = at::detail::createCPUGenerator(0);
   time_it("align train step", o.reps, device, static_cast<double>(B * total), [&] {
     adam.zero_grad();
-    const auto latents = net(motion, music, padding);
+    const auto latents = net(in.motion, in.music, in.padding);
     dancepro::nn::triplet_alignment_loss(latents.motion, latents.music, anchors, generator).backward();
     adam.step();
   });
@@ -171,9 +178,7 @@ void align_train(const Options& o, const c10::Device& device) {
 
 void enhance_train(const Options& o, const c10::Device& device) {
   const std::int64_t total = o.total ? o.total : 1000, B = o.batch;
-  EnhanceNet net(dancepro::nn::EnhanceNetConfig{});
-  net->to(device);
-  net->train();
+  auto net = default_network<EnhanceNet, dancepro::nn::EnhanceNetConfig>(device, true);
   torch::optim::Adam adam(net->parameters(), torch::optim::AdamOptions(1e-4));
   const std::int64_t padded = (total + 7) / 8 * 8;
   const torch::Tensor amateur = torch::randn({B, 60, padded}, device);

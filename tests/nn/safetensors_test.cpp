@@ -103,25 +103,25 @@ TEST(Safetensors, RejectsATruncatedFile) {
   EXPECT_THROW(parse_tensors(bytes.substr(0, 5), "cut"), Error);
 }
 
+// A file of `header` (shorter than 256 bytes) and `buffer_bytes` zero bytes.
+std::string file_with_header(const std::string& header, std::size_t buffer_bytes) {
+  return std::string(1, static_cast<char>(header.size())) + std::string(7, '\0') + header +
+         std::string(buffer_bytes, '\0');
+}
+
 TEST(Safetensors, RejectsAGapBetweenTensors) {
   const std::string header = R"({"a":{"dtype":"F32","shape":[1],"data_offsets":[4,8]}})";
-  const std::string bytes = std::string(1, static_cast<char>(header.size())) + std::string(7, '\0') +
-                            header + std::string(8, '\0');
-  EXPECT_THROW(parse_tensors(bytes, "gap"), Error);
+  EXPECT_THROW(parse_tensors(file_with_header(header, 8), "gap"), Error);
 }
 
 TEST(Safetensors, RejectsOffsetsThatDisagreeWithTheShape) {
   const std::string header = R"({"a":{"dtype":"F32","shape":[3],"data_offsets":[0,8]}})";
-  const std::string bytes = std::string(1, static_cast<char>(header.size())) + std::string(7, '\0') +
-                            header + std::string(8, '\0');
-  EXPECT_THROW(parse_tensors(bytes, "short"), Error);
+  EXPECT_THROW(parse_tensors(file_with_header(header, 8), "short"), Error);
 }
 
 TEST(Safetensors, RejectsAnUnknownDtype) {
   const std::string header = R"({"a":{"dtype":"F8_E4M3","shape":[1],"data_offsets":[0,1]}})";
-  const std::string bytes = std::string(1, static_cast<char>(header.size())) + std::string(7, '\0') +
-                            header + std::string(1, '\0');
-  EXPECT_THROW(parse_tensors(bytes, "fp8"), Error);
+  EXPECT_THROW(parse_tensors(file_with_header(header, 1), "fp8"), Error);
 }
 
 TEST(Safetensors, RejectsAHeaderLongerThanTheFile) {

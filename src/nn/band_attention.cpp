@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -42,13 +43,16 @@ void check_inputs(const torch::Tensor& q, const torch::Tensor& k, const torch::T
 
 }  // namespace
 
+std::int64_t default_block(std::int64_t window) { return std::max<std::int64_t>(16, (window + 3) / 4); }
+
 torch::Tensor band_attention(const torch::Tensor& query, const torch::Tensor& key,
                              const torch::Tensor& value, const AttentionBand& band,
-                             const torch::Tensor& key_padding, double dropout, bool training) {
+                             const torch::Tensor& key_padding, double dropout, bool training,
+                             std::int64_t block) {
   check_inputs(query, key, value, band, key_padding);
   const std::int64_t B = query.size(0), H = query.size(1), T = query.size(2), d = query.size(3);
   const std::int64_t window = band.window();
-  const std::int64_t block = window;             // queries per block
+  if (block <= 0) block = default_block(window);
   const std::int64_t span = block + window - 1;  // keys a block can see
   const std::int64_t blocks = (T + block - 1) / block;
   // Key j = n·block + s + first_offset sits at span slot s of block n.

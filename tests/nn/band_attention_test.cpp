@@ -54,6 +54,20 @@ TEST(BandAttention, EqualsDenseMaskedAttentionWithKeyPadding) {
   EXPECT_LT(max_difference(banded, dense, comparable_rows(lengths, 256, band)), 1e-5);
 }
 
+TEST(BandAttention, GivesTheSameResultForAnyBlockSize) {
+  const AttentionBand band = full_resolution_band(AttentionConfig{});
+  const std::vector<std::int64_t> lengths{256, 150};
+  const torch::Tensor padding = testing::padding_from_lengths(lengths, 256);
+  const Qkv x = random_qkv(2, 2, 256, 8);
+  const torch::Tensor dense =
+      testing::dense_attention(x.q, x.k, x.v, testing::authors_attention_mask(256), padding);
+  for (std::int64_t block : {1, 7, 33, 100, 300})
+    EXPECT_LT(max_difference(band_attention(x.q, x.k, x.v, band, padding, 0.0, false, block), dense,
+                             comparable_rows(lengths, 256, band)),
+              1e-5)
+        << "block " << block;
+}
+
 TEST(BandAttention, GradientsEqualDenseMaskedAttention) {
   const AttentionBand band = full_resolution_band(AttentionConfig{});
   const std::vector<std::int64_t> lengths{256, 150};

@@ -42,6 +42,7 @@ LoopEnd train_alignment(const AlignTrainingConfig& config, const std::string& co
 
   MetricsLog log(run.metrics());
   TrainingProgress progress = restore_progress(context, "align", resume, device, log);
+  apply_optimiser_config(*optimiser, config.optimiser);
 
   const auto& schedule = config.training;
   const int examples = data.train.size();

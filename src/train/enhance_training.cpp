@@ -106,6 +106,7 @@ LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string
 
   MetricsLog log(run.metrics());
   TrainingProgress progress = restore_progress(context, "enhance", resume, device, log);
+  apply_optimiser_config(*optimiser, config.optimiser);
 
   const int examples = data.train.size();
   const int factor = net->downsampling();

@@ -69,4 +69,11 @@ std::unique_ptr<torch::optim::Adam> make_optimiser(std::vector<torch::Tensor> pa
   return std::make_unique<torch::optim::Adam>(std::move(parameters), options);
 }
 
+void apply_optimiser_config(torch::optim::Adam& optimiser, const OptimiserConfig& config) {
+  for (auto& group : optimiser.param_groups()) {
+    auto& options = static_cast<torch::optim::AdamOptions&>(group.options());
+    options.lr(config.lr).betas({config.beta1, config.beta2}).eps(config.eps).weight_decay(config.weight_decay);
+  }
+}
+
 }  // namespace dancepro::train

@@ -25,6 +25,15 @@ TEST(RunSetup, TheOptimiserIsAdamWithTheConfiguredSettings) {
   EXPECT_EQ(o.weight_decay(), 0.01);
 }
 
+TEST(RunSetup, ChangedOptimiserSettingsOutliveARestoredState) {
+  auto w = torch::zeros({3}, torch::requires_grad());
+  OptimiserConfig c;
+  const auto adam = make_optimiser({w}, c);
+  c.lr = 5e-4;  // a resumed run whose config now says 5e-4
+  apply_optimiser_config(*adam, c);
+  EXPECT_EQ(static_cast<const torch::optim::AdamOptions&>(adam->param_groups()[0].options()).lr(), 5e-4);
+}
+
 TEST(RunSetup, StartingSeedsLibTorchAndRejectsUnknownDevices) {
   ScheduleConfig s;
   s.threads = 1;

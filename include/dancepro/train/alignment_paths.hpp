@@ -30,7 +30,7 @@ enum class DtwPlace {
 DtwPlace parse_dtw_place(const std::string& name, const c10::Device& device);
 
 // One path per copy of `set`, in order. `net` is used in eval mode without gradients (its mode
-// is restored). `bf16` autocasts the encoders on CUDA (the affinity stays float64). Shows a
+// is restored). `bf16` autocasts the encoders on CUDA (the affinity is taken in float32 from their outputs). Shows a
 // progress bar labelled `label`.
 std::vector<align::Path> predict_paths(nn::AlignNet& net, const data::TrainingSet& set,
                                        const c10::Device& device, bool bf16, DtwPlace dtw,

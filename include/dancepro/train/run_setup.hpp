@@ -40,4 +40,9 @@ TrainingProgress restore_progress(LoopContext& context, const std::string& first
 std::unique_ptr<torch::optim::Adam> make_optimiser(std::vector<torch::Tensor> parameters,
                                                    const OptimiserConfig& config);
 
+// Sets optimiser.* on every parameter group again. A checkpoint restores the settings it was
+// saved with; after it, this makes a value changed in a resumed run's config take effect (and
+// changes nothing otherwise).
+void apply_optimiser_config(torch::optim::Adam& optimiser, const OptimiserConfig& config);
+
 }  // namespace dancepro::train

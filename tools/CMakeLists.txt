@@ -14,7 +14,7 @@ endfunction()
 
 # Tools that need LibTorch say TORCH; they are skipped in a build without it.
 file(GLOB _tool_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-set(_torch_tools train-align train-enhance make-cache enhance)
+set(_torch_tools train-align train-enhance make-cache export-model enhance)
 foreach(_source IN LISTS _tool_sources)
   get_filename_component(_name ${_source} NAME_WE)
   if(_name IN_LIST _torch_tools)

@@ -8,6 +8,7 @@ target_sources(dancepro_torch PRIVATE
   enhance_training.cpp
   epoch_loop.cpp
   metrics_log.cpp
+  model_export.cpp
   run_directory.cpp
   run_setup.cpp
   training_config.cpp

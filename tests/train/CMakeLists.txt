@@ -9,6 +9,7 @@ dancepro_test_suite(train TORCH SOURCES
   enhance_training_test.cpp
   epoch_loop_test.cpp
   metrics_log_test.cpp
+  model_export_test.cpp
   run_directory_test.cpp
   run_setup_test.cpp
   training_config_test.cpp

@@ -30,6 +30,7 @@ endif()
 
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
+include(cmake/TorchHeader.cmake)
 
 add_subdirectory(src)
 add_subdirectory(tools)

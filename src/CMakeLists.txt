@@ -31,7 +31,7 @@ add_subdirectory(align)
 add_subdirectory(eval)
 
 # libdancepro_torch: the learned stages (networks, datasets, training) on LibTorch. Only these
-# translation units see torch, through one precompiled header.
+# translation units see torch, through one precompiled header (cmake/TorchHeader.cmake).
 if(DANCEPRO_WITH_TORCH)
   add_library(dancepro_torch STATIC)
   target_link_libraries(dancepro_torch
@@ -39,8 +39,8 @@ if(DANCEPRO_WITH_TORCH)
     PRIVATE dancepro_warnings nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp)
   target_compile_definitions(dancepro_torch PUBLIC
     $<$<BOOL:${DANCEPRO_WITH_CUDA}>:DANCEPRO_WITH_CUDA=1>)
-  target_precompile_headers(dancepro_torch PRIVATE <torch/torch.h>)
   add_subdirectory(nn)
   add_subdirectory(data)
   add_subdirectory(train)
+  dancepro_torch_header(dancepro_torch)
 endif()

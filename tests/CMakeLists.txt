@@ -15,8 +15,7 @@ function(dancepro_test_suite module)
                         nlohmann_json::nlohmann_json)
   if(ARG_TORCH)
     target_link_libraries(${target} PRIVATE dancepro_torch)
-    # <torch/torch.h> costs ~15 s per translation unit: share the library's precompiled header.
-    target_precompile_headers(${target} REUSE_FROM dancepro_torch)
+    dancepro_torch_header(${target})
   endif()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module}
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

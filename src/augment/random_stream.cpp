@@ -3,26 +3,9 @@
 
 #include <cmath>
 
+#include "dancepro/io/hashing.hpp"
+
 namespace dancepro::augment {
-namespace {
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-std::uint64_t fnv1a64(std::string_view text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
-}  // namespace
 
 UniformStream UniformStream::numpy_seeded(std::uint32_t seed) {
   return UniformStream(std::mt19937(seed));
@@ -52,8 +35,8 @@ std::uint64_t copy_seed(RngStream stream, std::uint64_t seed, std::string_view n
   if (stream == RngStream::Numpy)
     return (seed + 1000ULL * static_cast<std::uint64_t>(copy) +
             static_cast<std::uint64_t>(split_index)) & 0xffffffffULL;
-  const std::uint64_t h = splitmix64(splitmix64(seed) ^ fnv1a64(name));
-  return splitmix64(h ^ static_cast<std::uint64_t>(copy));
+  const std::uint64_t h = io::splitmix64(io::splitmix64(seed) ^ io::fnv1a64(name));
+  return io::splitmix64(h ^ static_cast<std::uint64_t>(copy));
 }
 
 UniformStream make_stream(RngStream stream, std::uint64_t seed) {

@@ -8,18 +8,10 @@
 #include <string>
 
 #include "dancepro/io/error.hpp"
+#include "dancepro/io/hashing.hpp"
 
 namespace dancepro::data {
 namespace {
-
-// splitmix64 (Steele, Lea & Flood 2014): a fixed, platform-independent mix, so batch order and
-// crops are the same on every machine and standard library.
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
 
 // An integer in [0, n) from 64 random bits; the modulo bias, below n / 2^64, is immaterial for
 // the n (≤ a few thousand) used here.
@@ -71,9 +63,9 @@ std::vector<std::vector<int>> epoch_batches(std::uint64_t seed, std::int64_t epo
   if (batch_size < 1) throw Error("batch size must be at least 1");
   std::vector<int> order(examples);
   std::iota(order.begin(), order.end(), 0);
-  std::uint64_t state = mix(mix(seed) ^ static_cast<std::uint64_t>(epoch));
+  std::uint64_t state = io::splitmix64(io::splitmix64(seed) ^ static_cast<std::uint64_t>(epoch));
   for (int i = examples - 1; i > 0; --i) {  // Fisher–Yates
-    state = mix(state);
+    state = io::splitmix64(state);
     std::swap(order[i], order[below(state, static_cast<std::uint64_t>(i) + 1)]);
   }
   std::vector<std::vector<int>> batches;
@@ -87,7 +79,7 @@ CropWindow crop_window(int frames, int total_length, bool random, std::uint64_t 
   if (frames <= total_length) return {0, frames};
   if (!random) return {0, total_length};
   const std::uint64_t bits =
-      mix(mix(mix(seed ^ 0x63726f70ull) ^ static_cast<std::uint64_t>(epoch)) ^ static_cast<std::uint64_t>(example));
+      io::splitmix64(io::splitmix64(io::splitmix64(seed ^ 0x63726f70ull) ^ static_cast<std::uint64_t>(epoch)) ^ static_cast<std::uint64_t>(example));
   return {static_cast<int>(below(bits, static_cast<std::uint64_t>(frames - total_length) + 1)), total_length};
 }
 

@@ -43,14 +43,17 @@ AmateurManifest read_amateur_manifest(const std::filesystem::path& file,
 
   AmateurManifest manifest;
   manifest.file = file;
-  manifest.schema = string_field(root, "schema", "manifest", source);
-  const json& version = field(root, "version", "manifest", source);
+  // A named string, not a literal: GCC 13 takes a temporary argument of a function that returns
+  // a reference for a dangling one (-Wdangling-reference).
+  const std::string top = "manifest";
+  manifest.schema = string_field(root, "schema", top, source);
+  const json& version = field(root, "version", top, source);
   if (!version.is_number_integer() || version.get<int>() != kSupportedVersion)
     throw Error(source, "manifest version " + version.dump() + " is not supported (expected " +
                             std::to_string(kSupportedVersion) + ")");
   manifest.version = version.get<int>();
 
-  const json& items = field(root, "items", "manifest", source);
+  const json& items = field(root, "items", top, source);
   if (!items.is_array() || items.empty()) throw Error(source, "'items' must be a non-empty list");
   const std::filesystem::path folder = file.parent_path();
   const std::filesystem::path bvh_folder = amateur_dir.empty() ? folder : amateur_dir;

@@ -63,6 +63,7 @@ void save_checkpoint(const std::filesystem::path& path, const torch::nn::Module&
   archive.write("format", c10::IValue(std::string(kFormat)));
   archive.write("config", c10::IValue(config_yaml));
   archive.write("progress.stage", c10::IValue(progress.stage));
+  archive.write("progress.best_metric", c10::IValue(progress.best_metric));
   archive.write("progress.counters",
                 torch::tensor({progress.epoch, progress.next_batch, progress.step,
                                progress.best_epoch}, torch::kInt64));
@@ -97,6 +98,10 @@ TrainingProgress load_checkpoint(const std::filesystem::path& path, torch::nn::M
   TrainingProgress progress;
   try {
     progress.stage = read_string(archive, "progress.stage");
+    // Checkpoints written before the metric was recorded have none (epoch_loop.cpp then
+    // compares the next score with their best as before).
+    c10::IValue best_metric;
+    if (archive.try_read("progress.best_metric", best_metric)) progress.best_metric = best_metric.toStringRef();
     torch::Tensor counters, seconds;
     archive.read("progress.counters", counters);
     archive.read("progress.seconds", seconds);

@@ -103,10 +103,18 @@ LoopEnd run_epochs(const StageHooks& hooks, LoopContext& context, TrainingProgre
       progress.train_seconds += seconds_since(validation_started);
       row.seconds = progress.train_seconds;
       row.values.insert(row.values.end(), metrics.begin(), metrics.end());
-      if (!metrics.empty() && metrics.front().second < progress.best_score) {
-        progress.best_score = metrics.front().second;
-        progress.best_epoch = finished;
-        best = true;
+      // The first metric picks the best. A run resumed with another first metric (fine-tuning
+      // given an alignment model only now scores the whole pipeline) starts its best afresh:
+      // scores of different metrics do not compare.
+      if (!metrics.empty()) {
+        const auto& [metric, score] = metrics.front();
+        const bool other_metric = !progress.best_metric.empty() && metric != progress.best_metric;
+        if (other_metric || score < progress.best_score) {
+          progress.best_metric = metric;
+          progress.best_score = score;
+          progress.best_epoch = finished;
+          best = true;
+        }
       }
     }
     progress.epoch = finished;

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "dancepro/io/hashing.hpp"
 #include "dancepro/io/npy.hpp"
 #include "support/test_paths.hpp"
 
@@ -24,11 +25,9 @@ nlohmann::json golden_dtw_case(const std::string& name) {
 }
 
 std::uint64_t splitmix64(std::uint64_t& state) {
-  state += 0x9E3779B97F4A7C15ull;
-  std::uint64_t z = state;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
+  const std::uint64_t out = io::splitmix64(state);
+  state += io::kSplitmixGamma;
+  return out;
 }
 
 namespace {

@@ -4,4 +4,5 @@ dancepro_test_suite(io SOURCES
   atomic_file_test.cpp
   config_test.cpp
   error_test.cpp
+  hashing_test.cpp
 )

@@ -57,6 +57,7 @@ TrainingProgress some_progress() {
   p.next_batch = 3;
   p.step = 1234;
   p.best_score = 18.25;
+  p.best_metric = "val_pose_error_dtw";
   p.best_epoch = 6;
   p.train_seconds = 99.5;
   p.epoch_sums = {{"loss", 2.5}, {"frames", 12000}};

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <string>
+
 #include "support/test_paths.hpp"
 
 namespace dancepro::train {
@@ -13,6 +15,7 @@ struct Scripted {
   torch::nn::Linear model{3, 1};
   torch::optim::SGD optimizer{model->parameters(), torch::optim::SGDOptions(0.1)};
   std::vector<double> scores;  // returned by the n-th validation
+  std::string metric = "val_score";
   int validations = 0, models_saved = 0;
 
   StageHooks hooks(std::int64_t end_epoch) {
@@ -27,7 +30,7 @@ struct Scripted {
       optimizer.step();
       return {{"loss", loss.item<double>()}, {"frames", 100}};
     };
-    h.validate = [this]() -> NamedValues { return {{"val_score", scores.at(validations++)}}; };
+    h.validate = [this]() -> NamedValues { return {{metric, scores.at(validations++)}}; };
     return h;
   }
   LoopContext context(const RunDirectory& run, ScheduleConfig schedule) {
@@ -63,6 +66,25 @@ TEST(EpochLoop, ValidatesOnScheduleAndKeepsTheBest) {
   ASSERT_EQ(log.rows().size(), 5u);
   EXPECT_EQ(log.rows()[0].values.size(), 2u);  // train_loss, frames_per_s
   EXPECT_EQ(log.rows()[3].values.back().first, "val_score");
+}
+
+TEST(EpochLoop, ARunResumedWithAnotherFirstMetricStartsItsBestAfresh) {
+  const RunDirectory run{test::output_dir("loop_metric")};
+  Scripted s;
+  s.scores = {2.0, 3.5, 3.0};
+  ScheduleConfig schedule;
+  schedule.validate_every = 1;
+  auto context = s.context(run, schedule);
+  TrainingProgress progress;
+  MetricsLog log(run.metrics());
+  EXPECT_EQ(run_epochs(s.hooks(1), context, progress, log), LoopEnd::Finished);
+  EXPECT_EQ(progress.best_metric, "val_score");
+  s.metric = "val_pipeline";  // e.g. fine-tuning now given an alignment model
+  EXPECT_EQ(run_epochs(s.hooks(3), context, progress, log), LoopEnd::Finished);
+  EXPECT_EQ(progress.best_metric, "val_pipeline");
+  EXPECT_EQ(progress.best_score, 3.0);  // 3.5 replaced 2.0 of the other metric, then 3.0 beat it
+  EXPECT_EQ(progress.best_epoch, 3);
+  EXPECT_EQ(s.models_saved, 3);
 }
 
 TEST(EpochLoop, AStepLimitStopsWithACheckpointAndTheRunContinues) {

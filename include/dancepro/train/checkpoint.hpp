@@ -35,6 +35,7 @@ struct TrainingProgress {
   std::int64_t next_batch = 0;  // batches of `epoch` already trained
   std::int64_t step = 0;        // optimiser steps taken in all
   double best_score = std::numeric_limits<double>::infinity();  // lowest validation score
+  std::string best_metric;       // the validation metric best_score is a value of
   std::int64_t best_epoch = -1;  // the epoch (1-based count of finished epochs) that reached it
   double train_seconds = 0;      // wall time spent training, over every run that continued it
   // Sums of the values the current epoch's batches returned so far (loss parts, frames, seconds),

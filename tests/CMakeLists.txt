@@ -11,6 +11,10 @@ function(dancepro_test_suite module)
   endif()
   set(target test_${module})
   add_executable(${target} ${ARG_SOURCES})
+  # The sources of a suite compile in batches of eight (a unity build): GoogleTest's, Eigen's and
+  # LibTorch's templates are instantiated once per batch instead of once per file, which more
+  # than halves the suites' compile time. Names at file scope must differ across a suite.
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   target_link_libraries(${target} PRIVATE dancepro_warnings dancepro_test_support GTest::gtest_main
                         nlohmann_json::nlohmann_json)
   if(ARG_TORCH)

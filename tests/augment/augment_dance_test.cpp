@@ -11,6 +11,7 @@
 #include "dancepro/io/npy.hpp"
 #include "dancepro/motion/canonical.hpp"
 #include "dancepro/motion/forward_kinematics.hpp"
+#include "shared_inputs.hpp"
 #include "support/test_paths.hpp"
 
 namespace dancepro::augment {
@@ -18,12 +19,7 @@ namespace {
 
 motion::Motion professional(const std::string& name) {
   return motion::motion_from_bvh(
-      motion::read_bvh(test::shared_dir() / "data/aistpp/bvh" / (name + ".bvh")));
-}
-
-nlohmann::json amateur_val_manifest() {
-  std::ifstream in(test::shared_dir() / "data/amateur_val/manifest.json");
-  return nlohmann::json::parse(in);
+      motion::read_bvh(professional_bvh_dir() / (name + ".bvh")));
 }
 
 // The 20 non-root canonical joints of the AIST++ skeleton (DESIGN §6.7's PoseError joints).

@@ -9,6 +9,7 @@
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/npy.hpp"
 #include "dancepro/motion/bvh.hpp"
+#include "shared_inputs.hpp"
 #include "support/test_paths.hpp"
 
 namespace dancepro::augment {
@@ -16,7 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kBvh = test::shared_dir() / "data/aistpp/bvh";
 // The two shortest val dances (426 and 432 frames).
 const std::vector<std::string> kDances = {"gHO_sBM_cAll_d20_mHO5_ch01", "gJB_sBM_cAll_d08_mJB5_ch01"};
 
@@ -36,7 +36,7 @@ fs::path write_list(const fs::path& dir, const std::vector<std::string>& names) 
 AugmentJob job_for(const std::vector<std::string>& names, const fs::path& dir, int copies) {
   InputSources sources;
   sources.split = write_list(dir, names);
-  sources.bvh_dir = kBvh;
+  sources.bvh_dir = professional_bvh_dir();
   AugmentJob job;
   job.inputs = list_dances(sources);
   job.out_dir = dir / "out";
@@ -63,7 +63,7 @@ TEST(RunAugmentJob, WritesEveryCopyAndTheManifest) {
   EXPECT_EQ(manifest["items"][1]["name"], kDances[0] + "_2");
   EXPECT_EQ(manifest["items"][2]["name"], kDances[1] + "_1");
   for (const auto& item : manifest["items"]) {
-    const auto professional = motion::read_bvh(kBvh / (item["professional"].get<std::string>() + ".bvh"));
+    const auto professional = motion::read_bvh(professional_bvh_dir() / (item["professional"].get<std::string>() + ".bvh"));
     const auto amateur = motion::read_bvh(job.out_dir / item["bvh"].get<std::string>());
     EXPECT_EQ(amateur.frame_count, professional.frame_count);
     ASSERT_EQ(amateur.joints.size(), professional.joints.size());
@@ -112,7 +112,7 @@ TEST(RunAugmentJob, BadInputsAreSkippedWithTheirReasonAndTheRestGoOn) {
   const auto dir = test::output_dir("bad");
   const auto in = dir / "in";
   fs::create_directories(in);
-  const std::string good = slurp(kBvh / (kDances[0] + ".bvh"));
+  const std::string good = slurp(professional_bvh_dir() / (kDances[0] + ".bvh"));
   std::ofstream(in / "a_good.bvh") << good;
   std::ofstream(in / "b_truncated.bvh") << good.substr(0, good.size() / 2);
   // Three frames: keep the header and the first three frame lines, and say so.

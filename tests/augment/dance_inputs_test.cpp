@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "dancepro/io/error.hpp"
+#include "shared_inputs.hpp"
 #include "support/test_paths.hpp"
 
 namespace dancepro::augment {
@@ -17,13 +18,12 @@ fs::path write(const fs::path& path, const std::string& text) {
   return path;
 }
 
-const fs::path kBvh = test::shared_dir() / "data/aistpp/bvh";
 const fs::path kMusic = test::shared_dir() / "data/aistpp/music";
 
 InputSources from_split(const fs::path& split, const fs::path& music_dir = {}) {
   InputSources s;
   s.split = split;
-  s.bvh_dir = kBvh;
+  s.bvh_dir = professional_bvh_dir();
   s.music_dir = music_dir;
   return s;
 }
@@ -60,8 +60,8 @@ TEST(ListDances, MissingFilesAndSongsAreSkippedWithTheirReason) {
                            "gBR_sBM_cAll_d04_mBR0_ch01\n\n"
                            "gBR_sBM_cAll_d99_mBR0_ch01\n"        // no such BVH
                            "gBR_sBM_cAll_d04_mBR0_ch01\r\n");    // listed twice (CRLF)
-  fs::copy_file(kBvh / "gBR_sBM_cAll_d04_mBR0_ch01.bvh", dir / "gBR_sBM_cAll_d04_mBR0_ch01.bvh");
-  fs::copy_file(kBvh / "gBR_sBM_cAll_d04_mBR0_ch01.bvh", dir / "gXX_sBM_cAll_d01_mXX9_ch01.bvh");
+  fs::copy_file(professional_bvh_dir() / "gBR_sBM_cAll_d04_mBR0_ch01.bvh", dir / "gBR_sBM_cAll_d04_mBR0_ch01.bvh");
+  fs::copy_file(professional_bvh_dir() / "gBR_sBM_cAll_d04_mBR0_ch01.bvh", dir / "gXX_sBM_cAll_d01_mXX9_ch01.bvh");
   const auto list = list_dances(from_split(split, kMusic));
   ASSERT_EQ(list.dances.size(), 1u);
   EXPECT_EQ(list.dances[0].split_index, 0);
@@ -78,8 +78,8 @@ TEST(ListDances, MissingFilesAndSongsAreSkippedWithTheirReason) {
 
 TEST(ListDances, ASongMapNamesSongsOutsideAistppNaming) {
   const auto dir = test::output_dir("songmap");
-  fs::copy_file(kBvh / "gBR_sBM_cAll_d04_mBR0_ch01.bvh", dir / "salsa take 1.bvh");
-  fs::copy_file(kBvh / "gBR_sBM_cAll_d04_mBR0_ch01.bvh", dir / "waltz.bvh");
+  fs::copy_file(professional_bvh_dir() / "gBR_sBM_cAll_d04_mBR0_ch01.bvh", dir / "salsa take 1.bvh");
+  fs::copy_file(professional_bvh_dir() / "gBR_sBM_cAll_d04_mBR0_ch01.bvh", dir / "waltz.bvh");
   const auto map = write(dir / "songs.txt", "waltz mHO5.mp3\n");
   auto list = list_dances(from_folder(dir, kMusic, map));
   ASSERT_EQ(list.dances.size(), 1u);

@@ -6,15 +6,11 @@
 #include <fstream>
 
 #include "dancepro/io/error.hpp"
+#include "shared_inputs.hpp"
 #include "support/test_paths.hpp"
 
 namespace dancepro::augment {
 namespace {
-
-nlohmann::json amateur_val_manifest() {
-  std::ifstream in(test::shared_dir() / "data/amateur_val/manifest.json");
-  return nlohmann::json::parse(in);
-}
 
 TEST(DrawSpatialWeights, NumpyStreamReproducesTheAuthorsKeyWeights) {
   const auto manifest = amateur_val_manifest();

@@ -13,7 +13,7 @@ namespace {
 
 using Eigen::Vector3d;
 
-const std::vector<int> kJoint0 = {0};
+const std::vector<int> kRootOnly = {0};
 
 // One joint swinging along x with a period of 40 frames. Its turning points are at
 // t = 9.75 + 20k, between frames, so that the slowest step (into frame 10 + 20k) is unique.
@@ -51,13 +51,13 @@ TEST(GaussianFilterReflect, MatchesScipyGaussianFilter1d) {
 TEST(MotionBeats, BailandoFindsTheTurningPointsOfASwing) {
   // Bailando's speed sample t is the step t → t+1: the slowest step into frame 10 + 20k is
   // sample 9 + 20k; smoothing keeps the minima within a frame of it.
-  const auto beats = motion_beats(swing(200), 1, kJoint0, BeatAlignVariant::Bailando);
+  const auto beats = motion_beats(swing(200), 1, kRootOnly, BeatAlignVariant::Bailando);
   ASSERT_GE(beats.size(), 8u);
   for (const int b : beats) EXPECT_LE(std::abs((b - 9 + 10) % 20 - 10), 1) << b;
 }
 
 TEST(MotionBeats, AistFindsTheSlowestStepIntoEachTurningFrame) {
-  const auto beats = motion_beats(swing(200), 1, kJoint0, BeatAlignVariant::Aist);
+  const auto beats = motion_beats(swing(200), 1, kRootOnly, BeatAlignVariant::Aist);
   // The first turning frame, 10, is within 10 frames of e_0 = 0 and so is no minimum.
   EXPECT_EQ(beats, (std::vector<int>{30, 50, 70, 90, 110, 130, 150, 170, 190}));
 }
@@ -66,7 +66,7 @@ TEST(MotionBeats, AistDropsAMinimumWithADeeperOneWithinTenFrames) {
   // Slow steps into frames 30 (0.125) and 35 (0.5): order 10 keeps only 30. (Steps are exact
   // binary fractions, so that the unit steps are exactly equal and never strict minima.)
   const auto p = walk(80, {30, 35}, {0.125, 0.5});
-  EXPECT_EQ(motion_beats(p, 1, kJoint0, BeatAlignVariant::Aist), (std::vector<int>{30}));
+  EXPECT_EQ(motion_beats(p, 1, kRootOnly, BeatAlignVariant::Aist), (std::vector<int>{30}));
 }
 
 TEST(MotionBeats, AverageOrSumOverTheSelectedJointsOnly) {

@@ -16,7 +16,7 @@ const std::filesystem::path kShippedConfig = std::filesystem::path(DANCEPRO_CONF
 
 motion::Skeleton aistpp_skeleton() {
   return motion::skeleton_from_bvh(motion::read_bvh(
-      test::shared_dir() / "data" / "aistpp" / "bvh" / "gBR_sBM_cAll_d04_mBR0_ch01.bvh"));
+      dancepro::test::shared_dir() / "data" / "aistpp" / "bvh" / "gBR_sBM_cAll_d04_mBR0_ch01.bvh"));
 }
 
 TEST(SmplJointMap, ShippedConfigIsTheDefault) {
@@ -48,7 +48,7 @@ TEST(SmplJointMap, LegLengthScaleOfAistppIsAboutSixCentimetresPerUnit) {
 }
 
 TEST(SmplJointMap, ConfigOverridesOneJoint) {
-  const auto file = test::output_dir("smpl") / "roles.yaml";
+  const auto file = dancepro::test::output_dir("smpl") / "roles.yaml";
   std::ofstream(file) << "smpl:\n  belly: hips\n";
   const SmplRoles roles = read_smpl_roles(file);
   EXPECT_EQ(roles.role[3], "hips");
@@ -57,7 +57,7 @@ TEST(SmplJointMap, ConfigOverridesOneJoint) {
 }
 
 TEST(SmplJointMap, ConfigRejectsAnUnknownRoleOrJoint) {
-  const auto dir = test::output_dir("smpl");
+  const auto dir = dancepro::test::output_dir("smpl");
   std::ofstream(dir / "role.yaml") << "smpl:\n  belly: tail\n";
   std::ofstream(dir / "joint.yaml") << "smpl:\n  tail: hips\n";
   EXPECT_THROW(read_smpl_roles(dir / "role.yaml"), Error);

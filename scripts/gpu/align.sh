@@ -11,8 +11,7 @@
 # golden/dtw); without one they are skipped and only the self-contained CUDA tests run.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-[[ -d .device/include/Eigen && -d .device/googletest ]] ||
-  { echo "error: .device/ is missing: run scripts/vendor-headers.sh here and carry .device" >&2; exit 2; }
+source scripts/gpu/vendored-headers.sh
 
 shared=""
 for candidate in ../shared shared .device/shared; do

@@ -29,6 +29,7 @@ add_library(dancepro_test_support STATIC support/test_paths.cpp)
 target_include_directories(dancepro_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dancepro_test_support PUBLIC dancepro GTest::gtest)
 target_compile_definitions(dancepro_test_support PRIVATE
+  DANCEPRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DANCEPRO_SHARED_DIR="${DANCEPRO_SHARED_DIR}"
   DANCEPRO_FULL_DATA_DIR="${DANCEPRO_FULL_DATA_DIR}"
   DANCEPRO_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"

@@ -20,8 +20,7 @@ dancepro_test_suite(audio SOURCES
   features_tool_test.cpp
 )
 if(TARGET test_audio)
-  # The shipped presets live in configs/audio/; the tool test runs build/bin/features.
-  target_compile_definitions(test_audio PRIVATE DANCEPRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The tool test runs build/bin/features.
   add_dependencies(test_audio features)
 
   # The 60 songs of the full set (~5 s of CPU) need build/data/aistpp-full: label `long`, which

@@ -10,7 +10,7 @@
 namespace dancepro::audio {
 namespace {
 
-std::filesystem::path config_dir() { return std::filesystem::path(DANCEPRO_SOURCE_DIR) / "configs" / "audio"; }
+std::filesystem::path config_dir() { return dancepro::test::source_dir() / "configs" / "audio"; }
 
 std::string values_of(FeaturePreset preset) { return io::dump_config(feature_preset_schema(preset), false); }
 

@@ -13,9 +13,7 @@ dancepro_test_suite(augment SOURCES
   augment_job_test.cpp
   augment_tool_test.cpp
 )
-# The shipped config (configs/augment.yaml) is checked against the defaults; the tool tests run
-# the binary, so it is built with them.
-target_compile_definitions(test_augment PRIVATE DANCEPRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The tool tests run the binary, so it is built with them.
 add_dependencies(test_augment augment)
 
 # The issue's faithfulness check on the 20 val dances × 4 copies, twice (~30 s on 2 cores):

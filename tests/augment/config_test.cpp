@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "dancepro/io/error.hpp"
+#include "support/test_paths.hpp"
 
 namespace dancepro::augment {
 namespace {
@@ -30,7 +31,7 @@ TEST(AugmentConfig, DefaultsAreThePapersAndTheCodes) {
 TEST(AugmentConfig, ShippedConfigFileHoldsTheDefaults) {
   AugmentConfig loaded;
   io::load_config(augment_config_schema(loaded),
-                  std::filesystem::path(DANCEPRO_SOURCE_DIR) / "configs/augment.yaml", {});
+                  test::source_dir() / "configs/augment.yaml", {});
   EXPECT_EQ(dumped(loaded), dumped(AugmentConfig{}));
 }
 

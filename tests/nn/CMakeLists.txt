@@ -18,5 +18,4 @@ dancepro_test_suite(nn TORCH SOURCES
 )
 if(TARGET test_nn)
   target_link_libraries(test_nn PRIVATE yaml-cpp::yaml-cpp)
-  target_compile_definitions(test_nn PRIVATE DANCEPRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

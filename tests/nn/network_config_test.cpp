@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "dancepro/io/error.hpp"
+#include "support/test_paths.hpp"
 
 namespace dancepro::nn {
 namespace {
@@ -87,9 +88,9 @@ TEST(NetworkConfig, ShippedConfigsHoldTheDefaults) {
   // writes them; other sections (data, optimiser) are the training module's.
   AlignNetConfig align;
   EnhanceNetConfig enhance;
-  EXPECT_EQ(model_section(YAML::LoadFile(DANCEPRO_SOURCE_DIR "/configs/align.yaml")),
+  EXPECT_EQ(model_section(YAML::LoadFile((test::source_dir() / "configs/align.yaml").string())),
             model_section(YAML::Load(io::dump_config(align_net_schema(align), false))));
-  EXPECT_EQ(model_section(YAML::LoadFile(DANCEPRO_SOURCE_DIR "/configs/enhance.yaml")),
+  EXPECT_EQ(model_section(YAML::LoadFile((test::source_dir() / "configs/enhance.yaml").string())),
             model_section(YAML::Load(io::dump_config(enhance_net_schema(enhance), false))));
 }
 

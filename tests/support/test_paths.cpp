@@ -8,6 +8,8 @@
 
 namespace dancepro::test {
 
+std::filesystem::path source_dir() { return DANCEPRO_SOURCE_DIR; }
+
 std::filesystem::path shared_dir() { return DANCEPRO_SHARED_DIR; }
 
 std::filesystem::path full_data_dir() { return DANCEPRO_FULL_DATA_DIR; }

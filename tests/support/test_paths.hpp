@@ -6,6 +6,8 @@
 
 namespace dancepro::test {
 
+// The checkout's root (configs/, data/).
+std::filesystem::path source_dir();
 // ../shared beside the checkout (read-only).
 std::filesystem::path shared_dir();
 // The full AIST++ export (build/data/aistpp-full); may not exist.

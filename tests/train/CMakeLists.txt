@@ -12,6 +12,7 @@ dancepro_test_suite(train TORCH SOURCES
   model_export_test.cpp
   run_directory_test.cpp
   run_setup_test.cpp
+  shipped_models_test.cpp
   training_config_test.cpp
   validation_test.cpp
   tiny_runs.cpp

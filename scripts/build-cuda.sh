@@ -4,7 +4,7 @@
 # (scripts/vendor-headers.sh, carried). Usage: scripts/build-cuda.sh [TARGET ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source scripts/gpu/vendored-headers.sh
+source scripts/gpu/unpack.sh
 export TORCH_CUDA_ARCH_LIST=${TORCH_CUDA_ARCH_LIST:-9.0}
 torch_prefix=$(python3 -c 'import torch.utils; print(torch.utils.cmake_prefix_path)')
 cmake --preset cuda -DCMAKE_PREFIX_PATH="$torch_prefix" \

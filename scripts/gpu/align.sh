@@ -11,7 +11,7 @@
 # golden/dtw); without one they are skipped and only the self-contained CUDA tests run.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-source scripts/gpu/vendored-headers.sh
+source scripts/gpu/unpack.sh
 
 shared=""
 for candidate in ../shared shared .device/shared; do

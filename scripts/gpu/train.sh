@@ -9,8 +9,9 @@
 #       --out .device/cache/train.safetensors          # ~50 MiB: the whole train split
 #   build/train/bin/make-cache --manifest ../shared/data/amateur_val/manifest.json ... \
 #       --store directions --bits 16 --out .device/cache/val.safetensors
-# then carry `.device/headers.tar.xz` and `.device/cache` (≈ 60 MiB with the sources; the
-# 64 MiB limit leaves no room for the unpacked headers) and run there, one call each:
+#   scripts/pack-cache.sh                   # .device/cache.tar.xz, 43 MB
+# then carry `.device/headers.tar.xz` and `.device/cache.tar.xz` (≈ 58 MB with the sources and
+# the shipped models, under the 64 MiB a call) and run there, one call each:
 #   scripts/gpu/train.sh bench              # training throughput, batch 64 × 3,000 frames
 #   scripts/gpu/train.sh align [BUDGET_S]   # start or resume .device/runs/align
 #   scripts/gpu/train.sh enhance [BUDGET_S] # start or resume .device/runs/enhance (fine-tuning

@@ -35,8 +35,7 @@ std::uint64_t copy_seed(RngStream stream, std::uint64_t seed, std::string_view n
   if (stream == RngStream::Numpy)
     return (seed + 1000ULL * static_cast<std::uint64_t>(copy) +
             static_cast<std::uint64_t>(split_index)) & 0xffffffffULL;
-  const std::uint64_t h = io::splitmix64(io::splitmix64(seed) ^ io::fnv1a64(name));
-  return io::splitmix64(h ^ static_cast<std::uint64_t>(copy));
+  return io::derive_seed(seed, {io::fnv1a64(name), static_cast<std::uint64_t>(copy)});
 }
 
 UniformStream make_stream(RngStream stream, std::uint64_t seed) {

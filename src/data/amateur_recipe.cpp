@@ -21,6 +21,14 @@ double piecewise_linear(double x, std::span<const double> xs, std::span<const do
   return ys[segment] + w * (ys[segment + 1] - ys[segment]);
 }
 
+// The polyline through (xs[n], ys[n]) at x = 0, 1, …, frames − 1.
+std::vector<double> polyline_at_frames(std::span<const double> xs, std::span<const double> ys, int frames) {
+  std::vector<double> out(static_cast<std::size_t>(frames));
+  std::size_t segment = 0;
+  for (int x = 0; x < frames; ++x) out[static_cast<std::size_t>(x)] = piecewise_linear(x, xs, ys, segment);
+  return out;
+}
+
 std::vector<double> as_doubles(std::span<const int> values) {
   return {values.begin(), values.end()};
 }
@@ -92,22 +100,12 @@ void validate_recipe(const AmateurRecipe& recipe, int frames) {
 
 std::vector<double> warp_of(const AmateurRecipe& recipe, int frames) {
   validate_recipe(recipe, frames);
-  const auto keys = as_doubles(recipe.keys);
-  std::vector<double> warp(frames);
-  std::size_t segment = 0;
-  for (int t = 0; t < frames; ++t)
-    warp[t] = piecewise_linear(t, keys, recipe.shifted_keys, segment);
-  return warp;
+  return polyline_at_frames(as_doubles(recipe.keys), recipe.shifted_keys, frames);
 }
 
 std::vector<double> gt_index_of(const AmateurRecipe& recipe, int frames) {
   validate_recipe(recipe, frames);
-  const auto keys = as_doubles(recipe.keys);
-  std::vector<double> gt(frames);
-  std::size_t segment = 0;
-  for (int j = 0; j < frames; ++j)
-    gt[j] = piecewise_linear(j, recipe.shifted_keys, keys, segment);
-  return gt;
+  return polyline_at_frames(recipe.shifted_keys, as_doubles(recipe.keys), frames);
 }
 
 void resynthesise_amateur(const ProfessionalDance& professional, const AmateurRecipe& recipe,

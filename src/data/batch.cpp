@@ -63,7 +63,7 @@ std::vector<std::vector<int>> epoch_batches(std::uint64_t seed, std::int64_t epo
   if (batch_size < 1) throw Error("batch size must be at least 1");
   std::vector<int> order(examples);
   std::iota(order.begin(), order.end(), 0);
-  std::uint64_t state = io::splitmix64(io::splitmix64(seed) ^ static_cast<std::uint64_t>(epoch));
+  std::uint64_t state = io::derive_seed(seed, {static_cast<std::uint64_t>(epoch)});
   for (int i = examples - 1; i > 0; --i) {  // Fisher–Yates
     state = io::splitmix64(state);
     std::swap(order[i], order[below(state, static_cast<std::uint64_t>(i) + 1)]);
@@ -78,8 +78,8 @@ CropWindow crop_window(int frames, int total_length, bool random, std::uint64_t 
                        std::int64_t epoch, int example) {
   if (frames <= total_length) return {0, frames};
   if (!random) return {0, total_length};
-  const std::uint64_t bits =
-      io::splitmix64(io::splitmix64(io::splitmix64(seed ^ 0x63726f70ull) ^ static_cast<std::uint64_t>(epoch)) ^ static_cast<std::uint64_t>(example));
+  const std::uint64_t bits = io::derive_seed(
+      seed ^ 0x63726f70ull, {static_cast<std::uint64_t>(epoch), static_cast<std::uint64_t>(example)});
   return {static_cast<int>(below(bits, static_cast<std::uint64_t>(frames - total_length) + 1)), total_length};
 }
 

@@ -104,4 +104,13 @@ std::vector<align::Path> predict_paths(nn::AlignNet& net, const data::TrainingSe
   return paths;
 }
 
+std::vector<data::SparseAlignment> path_alignments(std::span<const align::Path> paths,
+                                                   const data::TrainingSet& set) {
+  if (paths.size() != static_cast<std::size_t>(set.size())) throw Error("one path per copy of the set");
+  std::vector<data::SparseAlignment> out;
+  out.reserve(paths.size());
+  for (int e = 0; e < set.size(); ++e) out.push_back(data::path_alignment(paths[e], set.frames(e)));
+  return out;
+}
+
 }  // namespace dancepro::train

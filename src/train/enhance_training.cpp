@@ -61,12 +61,6 @@ std::optional<std::vector<align::Path>> read_paths(const std::filesystem::path& 
   return paths;
 }
 
-std::vector<data::SparseAlignment> path_alignments(const std::vector<align::Path>& paths, const data::TrainingSet& set) {
-  std::vector<data::SparseAlignment> out;
-  for (int e = 0; e < set.size(); ++e) out.push_back(data::path_alignment(paths[e], set.frames(e)));
-  return out;
-}
-
 }  // namespace
 
 LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string& config_yaml,

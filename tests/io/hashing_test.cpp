@@ -12,6 +12,12 @@ TEST(Hashing, Splitmix64IsTheReferenceGenerator) {
   static_assert(splitmix64(0) == 0xe220a8397b1dcdafULL, "usable in constant expressions");
 }
 
+TEST(Hashing, DeriveSeedChainsTheMixOverItsParts) {
+  EXPECT_EQ(derive_seed(7, {}), splitmix64(7));
+  EXPECT_EQ(derive_seed(7, {3, 9}), splitmix64(splitmix64(splitmix64(7) ^ 3) ^ 9));
+  EXPECT_NE(derive_seed(7, {3, 9}), derive_seed(7, {9, 3}));
+}
+
 TEST(Hashing, Fnv1a64MatchesItsTestVectors) {
   EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ULL);
   EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cULL);

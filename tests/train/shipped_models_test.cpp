@@ -5,7 +5,6 @@
 #include <torch/torch.h>
 
 #include "../data/amateur_val_set.hpp"
-#include "dancepro/data/alignment.hpp"
 #include "dancepro/data/training_set.hpp"
 #include "dancepro/nn/model_file.hpp"
 #include "dancepro/nn/network_file.hpp"
@@ -55,9 +54,8 @@ TEST(ShippedModels, TheAlignmentNetworkBeatsTheUntouchedTiming) {
 TEST(ShippedModels, ThePipelineBeatsTheUntouchedPose) {
   const ShippedPipeline& p = pipeline();
   auto enhancer = nn::load_enhance_net(shipped("enhance"), c10::Device(c10::kCPU));
-  std::vector<data::SparseAlignment> alignments;
-  for (int e = 0; e < p.val.size(); ++e) alignments.push_back(data::path_alignment(p.paths[e], p.val.frames(e)));
-  const double pose_error = mean_pose_error(enhancer.net, p.val, alignments, true, c10::Device(c10::kCPU), false);
+  const double pose_error = mean_pose_error(enhancer.net, p.val, path_alignments(p.paths, p.val), true,
+                                            c10::Device(c10::kCPU), false);
   EXPECT_NEAR(pose_error, 2.5447, 0.0005);  // docs/training.md §5
   EXPECT_LT(pose_error, input_pose_error(p.val) - 0.5);
 }

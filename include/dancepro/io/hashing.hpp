@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <string_view>
 
 namespace dancepro::io {
@@ -17,6 +18,14 @@ constexpr std::uint64_t splitmix64(std::uint64_t x) {
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
   x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
   return x ^ (x >> 31);
+}
+
+// A seed derived from `seed` and `parts` in order: splitmix64(…splitmix64(splitmix64(seed) ^ p₀)
+// ^ p₁ …), so that every (seed, parts) names its own stream, the same everywhere.
+constexpr std::uint64_t derive_seed(std::uint64_t seed, std::initializer_list<std::uint64_t> parts) {
+  std::uint64_t h = splitmix64(seed);
+  for (const std::uint64_t part : parts) h = splitmix64(h ^ part);
+  return h;
 }
 
 // FNV-1a, 64 bits: a name's hash.

@@ -9,12 +9,14 @@
 // batch of one gives.
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
 #include <c10/core/Device.h>
 
 #include "dancepro/align/path.hpp"
+#include "dancepro/data/alignment.hpp"
 #include "dancepro/data/training_set.hpp"
 #include "dancepro/nn/align_net.hpp"
 
@@ -35,5 +37,9 @@ DtwPlace parse_dtw_place(const std::string& name, const c10::Device& device);
 std::vector<align::Path> predict_paths(nn::AlignNet& net, const data::TrainingSet& set,
                                        const c10::Device& device, bool bf16, DtwPlace dtw,
                                        const std::string& label);
+
+// The enhancement stage's alignment of each copy of `set` from its path (data::path_alignment).
+std::vector<data::SparseAlignment> path_alignments(std::span<const align::Path> paths,
+                                                   const data::TrainingSet& set);
 
 }  // namespace dancepro::train

@@ -11,7 +11,7 @@ packages=(
   libgloo-dev                    # headers that LibTorch's ProcessGroupGloo.hpp includes
   libeigen3-dev libsndfile1-dev libsoxr-dev libfftw3-dev
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libgtest-dev libgmock-dev
-  xz-utils
+  xz-utils zlib1g-dev
 )
 missing=()
 for p in "${packages[@]}"; do

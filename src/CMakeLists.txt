@@ -5,7 +5,7 @@ target_include_directories(dancepro PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(dancepro
   PUBLIC Eigen3::Eigen
   PRIVATE dancepro_warnings nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp CLI11::CLI11
-          PkgConfig::FFTW3 Threads::Threads)
+          PkgConfig::FFTW3 ZLIB::ZLIB Threads::Threads)
 target_compile_definitions(dancepro PUBLIC
   DANCEPRO_VERSION="${PROJECT_VERSION}"
   $<$<BOOL:${DANCEPRO_WITH_SNDFILE}>:DANCEPRO_WITH_SNDFILE=1>
@@ -42,5 +42,6 @@ if(DANCEPRO_WITH_TORCH)
   add_subdirectory(nn)
   add_subdirectory(data)
   add_subdirectory(train)
+  add_subdirectory(pipeline)
   dancepro_torch_header(dancepro_torch)
 endif()

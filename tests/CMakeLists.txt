@@ -25,9 +25,9 @@ function(dancepro_test_suite module)
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
-add_library(dancepro_test_support STATIC support/test_paths.cpp)
+add_library(dancepro_test_support STATIC support/test_paths.cpp support/dancer_files.cpp support/amateur_val.cpp)
 target_include_directories(dancepro_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dancepro_test_support PUBLIC dancepro GTest::gtest)
+target_link_libraries(dancepro_test_support PUBLIC dancepro GTest::gtest nlohmann_json::nlohmann_json)
 target_compile_definitions(dancepro_test_support PRIVATE
   DANCEPRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DANCEPRO_SHARED_DIR="${DANCEPRO_SHARED_DIR}"
@@ -45,4 +45,5 @@ if(DANCEPRO_WITH_TORCH)
   add_subdirectory(nn)
   add_subdirectory(data)
   add_subdirectory(train)
+  add_subdirectory(pipeline)
 endif()

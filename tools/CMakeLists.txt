@@ -12,15 +12,20 @@ function(dancepro_tool name)
   endif()
 endfunction()
 
-# Tools that need LibTorch say TORCH; they are skipped in a build without it.
+# Tools that need LibTorch say TORCH; they are skipped in a build without it. `eval` runs a model
+# only where LibTorch is (eval --model), and is built without it elsewhere.
 file(GLOB _tool_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 set(_torch_tools train-align train-enhance make-cache export-model enhance)
+set(_torch_optional_tools eval)
 foreach(_source IN LISTS _tool_sources)
   get_filename_component(_name ${_source} NAME_WE)
   if(_name IN_LIST _torch_tools)
     if(DANCEPRO_WITH_TORCH)
       dancepro_tool(${_name} TORCH)
     endif()
+  elseif(_name IN_LIST _torch_optional_tools AND DANCEPRO_WITH_TORCH)
+    dancepro_tool(${_name} TORCH)
+    target_compile_definitions(${_name} PRIVATE DANCEPRO_TOOL_WITH_TORCH=1)
   else()
     dancepro_tool(${_name})
   endif()

@@ -1,10 +1,10 @@
-// eval: the metrics of DESIGN §6.7 for the untouched amateur input of a set of dances — the
-// reference an enhanced result is compared with, and the faithfulness check of `augment`.
-//   eval --manifest FILE [--amateur-dir DIR] [--json OUT] [--per-dance]
-//        [--pose-space root-centred|global] [--joints 20|21] [--pool dances|frames]
-//        [--legacy-ee] [--norm reference|union|none] [--no-fid-g] [--fid-g-joints YAML]
-//        [--joint-map PRESET|YAML] [--no-beat-align] [--ba-variant bailando|aist]
-// (Evaluating an enhanced output needs the learned model and comes with `enhance`.)
+// eval: the metrics of DESIGN §6.7 for a set of amateur dances against their professionals — the
+// untouched input (the reference an enhanced result is compared with, and the faithfulness check
+// of `augment`), and what `enhance` made of it, side by side in the paper's Table 2 layout.
+//   eval --manifest FILE [--amateur-dir DIR] [--pred DIR | --model DIR [--mode …]] [--json OUT]
+//        [--markdown OUT] [--per-dance] [--pose-space root-centred|global] [--joints 20|21]
+//        [--pool dances|frames] [--legacy-ee] [--norm reference|union|none] [--no-fid-g]
+//        [--fid-g-joints YAML] [--joint-map PRESET|YAML] [--no-beat-align] [--ba-variant bailando|aist]
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -14,16 +14,68 @@
 #include "dancepro/audio/decode.hpp"
 #include "dancepro/eval/amateur_manifest.hpp"
 #include "dancepro/eval/dance_set.hpp"
-#include "dancepro/eval/untouched_input.hpp"
-#include "dancepro/eval/untouched_input_report.hpp"
+#include "dancepro/eval/set_metrics.hpp"
+#include "dancepro/eval/set_report.hpp"
 #include "dancepro/io/atomic_file.hpp"
+#include "dancepro/io/error.hpp"
 #include "dancepro/io/tool.hpp"
+#ifdef DANCEPRO_TOOL_WITH_TORCH
+#include "dancepro/nn/device.hpp"
+#include "dancepro/pipeline/enhance.hpp"
+#include "dancepro/pipeline/enhance_set.hpp"
+#endif
+
+namespace {
+
+using namespace dancepro::eval;
+
+// What the rows beside the untouched input come from.
+struct Predictions {
+  std::string pred_dir;   // enhance's outputs
+  std::string model_dir;  // run the pipeline here
+  std::string mode = "full";
+  int jobs = 1;
+  int threads = 0;
+};
+
+// The set as `enhance` made it, and its label.
+std::pair<DanceSet, SetLabel> predicted_set(const Predictions& p, const AmateurManifest& manifest, const DanceSet& input) {
+  SetLabel label;
+  label.alignment = "the predicted alignment (per music frame, the amateur frame shown); poses in music time";
+  label.alignment_key = "predicted";
+  if (!p.pred_dir.empty()) {
+    label.name = "enhanced (" + p.pred_dir + ")";
+    return {with_predictions(input, p.pred_dir), label};
+  }
+#ifdef DANCEPRO_TOOL_WITH_TORCH
+  using namespace dancepro::pipeline;
+  EnhanceOptions options;
+  options.mode = p.mode == "align" ? EnhanceMode::Align : p.mode == "spatial" ? EnhanceMode::Spatial : EnhanceMode::Full;
+  if (p.mode != "full" && p.mode != "align" && p.mode != "spatial")
+    throw dancepro::Error("--mode: expected full, align or spatial, got '" + p.mode + "'");
+  const c10::Device device(c10::kCPU);
+  dancepro::nn::set_torch_threads(std::max(1, dancepro::io::resolve_threads(p.threads) / p.jobs));
+  const Enhancer enhancer(
+      load_models(p.model_dir, needs_alignment(options.mode), needs_enhancement(options.mode), device), device);
+  label.name = "enhanced by " + p.model_dir + " (--mode " + p.mode + ")";
+  if (options.mode == EnhanceMode::Spatial) label.alignment = "identity; the enhancement network only";
+  return {enhance_set(enhancer, manifest, input, options, p.jobs), label};
+#else
+  (void)manifest;
+  (void)input;
+  throw dancepro::Error("--model needs a build with LibTorch (this eval was built without it); use enhance, then --pred DIR");
+#endif
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  using namespace dancepro::eval;
-  CLI::App app{"Metrics of the untouched amateur input against its professional dances (DESIGN §6.7): "
-               "TimeError of the identity alignment against gt_index, PoseError at the same frame "
-               "index, FID_k and FID_g of the amateur set against the distinct professional dances."};
+  CLI::App app{"Metrics of a set of amateur dances against their professional dances (DESIGN §6.7): TimeError "
+               "of the alignment against gt_index, PoseError in music time, FID_k and FID_g against the distinct "
+               "professional dances, Beat Align Score — for the untouched input and, with --pred or --model, for "
+               "what enhance made of it, side by side (the paper's Table 2)."};
+  Predictions predictions;
+  std::string markdown_path;
   std::string manifest_path;
   std::string amateur_dir;
   std::string json_path;
@@ -34,13 +86,25 @@ int main(int argc, char** argv) {
   bool no_fid_g = false;
   bool no_beat_align = false;
   int joints = 20;
-  UntouchedInputOptions options;
+  EvalOptions options;
   app.add_option("--manifest", manifest_path,
                  "manifest in the schema of ../shared/data/amateur_val/manifest.json")
       ->required()->check(CLI::ExistingFile);
   app.add_option("--amateur-dir", amateur_dir, "folder of the amateur BVHs (default: the manifest's folder)")
       ->check(CLI::ExistingDirectory);
+  CLI::Option* pred = app.add_option("--pred", predictions.pred_dir,
+                                     "enhance's outputs for the manifest's dances: DIR/NAME.bvh and DIR/NAME.alignment.npy")
+                          ->check(CLI::ExistingDirectory);
+  CLI::Option* model = app.add_option("--model", predictions.model_dir,
+                                      "run the pipeline with the models in DIR (align.safetensors, enhance.safetensors) "
+                                      "on every dance, in memory")
+                           ->check(CLI::ExistingDirectory);
+  pred->excludes(model);
+  app.add_option("--mode", predictions.mode, "with --model: full | align | spatial")->capture_default_str();
+  app.add_option("--jobs", predictions.jobs, "with --model: dances at a time")->check(CLI::Range(1, 256));
+  app.add_option("--threads", predictions.threads, "with --model: CPU threads in all (default: all cores)");
   app.add_option("--json", json_path, "also write the report, with every option used, as JSON");
+  app.add_option("--markdown", markdown_path, "with --pred or --model: also write the comparison as a Markdown table");
   app.add_flag("--per-dance", per_dance, "print one line per dance before the summary");
   app.add_option("--pose-space", options.pose_space, "PoseError positions")
       ->transform(CLI::CheckedTransformer(
@@ -80,10 +144,22 @@ int main(int argc, char** argv) {
     const AmateurManifest manifest = read_amateur_manifest(manifest_path, amateur_dir);
     const DanceSetOptions set_options{.joint_map = joint_map,
                                       .music_beats = !no_beat_align && dancepro::audio::have_decoder()};
-    const UntouchedInputMetrics metrics = evaluate_untouched_input(load_dance_set(manifest, set_options), options);
-    if (!json_path.empty())
-      dancepro::io::write_file_atomically(json_path, format_untouched_input_json(manifest, metrics, options));
-    std::fputs(format_untouched_input_table(manifest, metrics, options, per_dance).c_str(), stdout);
+    const DanceSet input = load_dance_set(manifest, set_options);
+    const SetMetrics untouched = evaluate_set(input, options);
+    if (!*pred && !*model) {
+      if (!markdown_path.empty()) throw dancepro::Error("--markdown compares rows: give --pred DIR or --model DIR");
+      if (!json_path.empty())
+        dancepro::io::write_file_atomically(json_path, format_set_json(manifest, untouched, options));
+      std::fputs(format_set_table(manifest, untouched, options, per_dance).c_str(), stdout);
+      return 0;
+    }
+    const auto [enhanced_set, label] = predicted_set(predictions, manifest, input);
+    const SetMetrics enhanced = evaluate_set(enhanced_set, options);
+    const ComparisonRow rows[] = {{"Input", untouched}, {"Enhanced", enhanced}};
+    if (!json_path.empty()) dancepro::io::write_file_atomically(json_path, format_comparison_json(manifest, rows, options));
+    if (!markdown_path.empty()) dancepro::io::write_file_atomically(markdown_path, format_comparison_markdown(rows, options));
+    std::fputs(format_set_table(manifest, enhanced, options, per_dance, label).c_str(), stdout);
+    std::fputs(("\n" + format_comparison_table(rows, options)).c_str(), stdout);
     return 0;
   });
 }

@@ -7,6 +7,7 @@ target_sources(dancepro_torch PRIVATE
   cache.cpp
   dance_set.cpp
   music_features.cpp
+  network_inputs.cpp
   octahedral.cpp
   training_set.cpp
 )

@@ -9,9 +9,9 @@
 #include "dancepro/augment/config.hpp"
 #include "dancepro/augment/dance_inputs.hpp"
 #include "dancepro/data/music_features.hpp"
+#include "dancepro/data/network_inputs.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/npy.hpp"
-#include "dancepro/motion/bone_directions.hpp"
 #include "dancepro/motion/bvh.hpp"
 #include "dancepro/motion/joint_map.hpp"
 #include "dancepro/motion/motion.hpp"
@@ -24,24 +24,17 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-struct DanceArrays {
-  std::vector<float> directions, root;
-  std::array<float, kBoneCount> lengths{};
+// A dance of the set: its network inputs and its canonical joints (for the recipe's indices).
+struct ReadDance {
+  DanceArrays arrays;
   motion::CanonicalJoints canonical{};
-  int frames = 0;
 };
 
-DanceArrays read_dance(const fs::path& path, const motion::JointMap& map) {
+ReadDance read_dance(const fs::path& path, const motion::JointMap& map) {
   const motion::Motion m = motion::motion_from_bvh(motion::read_bvh(path));
-  DanceArrays d;
+  ReadDance d;
   d.canonical = motion::resolve_canonical_joints(map, m.skeleton, path.string());
-  d.frames = m.frames;
-  for (const auto& v : motion::bone_directions(m, d.canonical))
-    d.directions.insert(d.directions.end(), {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())});
-  for (const auto& r : m.root_positions)
-    d.root.insert(d.root.end(), {static_cast<float>(r.x()), static_cast<float>(r.y()), static_cast<float>(r.z())});
-  const motion::BoneLengths lengths = motion::canonical_bone_lengths(m.skeleton, d.canonical);
-  for (int b = 0; b < kBoneCount; ++b) d.lengths[b] = static_cast<float>(lengths[b + 1]);
+  d.arrays = dance_arrays(m, d.canonical);
   return d;
 }
 
@@ -119,7 +112,7 @@ DanceSet read_augment_output(const AugmentOutputSource& source, const audio::Fea
       const std::string name = item.at("professional").get<std::string>();
       if (professional_index.emplace(name, static_cast<int>(first_item.size())).second) first_item.push_back(&item);
     }
-    std::vector<DanceArrays> arrays(first_item.size());
+    std::vector<ReadDance> arrays(first_item.size());
     parallel_for(static_cast<int>(first_item.size()), source.threads, [&](int i) {
       const Json& item = *first_item[i];
       const std::string name = item.at("professional").get<std::string>();
@@ -129,10 +122,10 @@ DanceSet read_augment_output(const AugmentOutputSource& source, const audio::Fea
       ProfessionalDance p;
       p.name = first_item[i]->at("professional").get<std::string>();
       p.song = first_item[i]->at("song").is_string() ? first_item[i]->at("song").get<std::string>() : augment::aistpp_song_id(p.name);
-      p.frames = arrays[i].frames;
-      p.bone_lengths = arrays[i].lengths;
-      p.directions = std::move(arrays[i].directions);
-      p.root_positions = std::move(arrays[i].root);
+      p.frames = arrays[i].arrays.frames;
+      p.bone_lengths = arrays[i].arrays.bone_lengths;
+      p.directions = std::move(arrays[i].arrays.directions);
+      p.root_positions = std::move(arrays[i].arrays.root_positions);
       set.professionals.push_back(std::move(p));
     }
 
@@ -155,10 +148,10 @@ DanceSet read_augment_output(const AugmentOutputSource& source, const audio::Fea
         throw Error(gt_path.string(), "has " + std::to_string(copy.gt_index.size()) + " values for " + std::to_string(p.frames) + " frames");
       if (source.read_amateur_bvh) {
         const fs::path bvh = (source.amateur_dir.empty() ? base : source.amateur_dir) / item.at("bvh").get<std::string>();
-        DanceArrays a = read_dance(bvh, map);
+        DanceArrays a = read_dance(bvh, map).arrays;
         if (a.frames != p.frames) throw Error(bvh.string(), "frame count differs from its professional's");
         copy.directions = std::move(a.directions);
-        copy.root_positions = std::move(a.root);
+        copy.root_positions = std::move(a.root_positions);
       }
     });
 

@@ -5,35 +5,11 @@
 #include <map>
 
 #include "dancepro/data/music_features.hpp"
+#include "dancepro/data/network_inputs.hpp"
 #include "dancepro/io/error.hpp"
-#include "dancepro/motion/bone_directions.hpp"
-#include "dancepro/motion/motion_features.hpp"
 #include "parallel_for.hpp"
 
 namespace dancepro::data {
-namespace {
-
-motion::BoneLengths bone_lengths_of(const ProfessionalDance& p) {
-  motion::BoneLengths lengths{};
-  for (int b = 0; b < kBoneCount; ++b) lengths[b + 1] = p.bone_lengths[b];
-  return lengths;
-}
-
-std::vector<float> motion_features_of(const AmateurCopy& copy, const ProfessionalDance& p) {
-  const int frames = p.frames;
-  std::vector<Eigen::Vector3d> directions(static_cast<std::size_t>(frames) * kBoneCount);
-  for (std::size_t i = 0; i < directions.size(); ++i)
-    directions[i] = Eigen::Vector3f(&copy.directions[3 * i]).cast<double>();
-  std::vector<Eigen::Vector3d> positions = motion::positions_from_directions(directions, bone_lengths_of(p));
-  for (int t = 0; t < frames; ++t) {
-    const Eigen::Vector3d root = Eigen::Vector3f(&copy.root_positions[3 * t]).cast<double>();
-    for (int j = 0; j < motion::kCanonicalJointCount; ++j) positions[t * motion::kCanonicalJointCount + j] += root;
-  }
-  const std::vector<double> features = motion::motion_features(positions);
-  return {features.begin(), features.end()};
-}
-
-}  // namespace
 
 void make_missing_amateurs(DanceSet& set, int threads) {
   parallel_for(static_cast<int>(set.amateurs.size()), threads, [&](int i) {
@@ -71,7 +47,7 @@ TrainingSet prepare_training_set(DanceSet dances, int threads) {
     if (a.directions.size() != frames * kDirectionChannels || a.root_positions.size() != frames * 3 ||
         a.gt_index.size() != frames)
       throw Error("copy '" + a.name + "' does not have the " + std::to_string(frames) + " frames of its professional");
-    set.motion_features[i] = motion_features_of(a, p);
+    set.motion_features[i] = motion_features(a.directions, a.root_positions, p.bone_lengths);
     set.gt_alignment[i] = gt_alignment(a.gt_index);
   });
   return set;

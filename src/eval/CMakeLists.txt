@@ -10,6 +10,6 @@ target_sources(dancepro PRIVATE
   beat_align.cpp
   amateur_manifest.cpp
   dance_set.cpp
-  untouched_input.cpp
-  untouched_input_report.cpp
+  set_metrics.cpp
+  set_report.cpp
 )

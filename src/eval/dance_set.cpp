@@ -25,15 +25,7 @@ motion::JointMap choose_joint_map(const std::string& joint_map, const DancePosit
 }
 
 DancePositions read_positions(const std::string& name, const std::filesystem::path& bvh) {
-  const motion::Motion m = motion::motion_from_bvh(motion::read_bvh(bvh));
-  DancePositions dance;
-  dance.name = name;
-  dance.bvh = bvh;
-  dance.skeleton = m.skeleton;
-  dance.fps = m.fps;
-  dance.frames = m.frames;
-  dance.global = motion::global_positions(m);
-  return dance;
+  return dance_positions(name, bvh, motion::read_bvh(bvh), {});
 }
 
 void require_frames(const DancePositions& dance, const AmateurDance& item) {
@@ -43,6 +35,42 @@ void require_frames(const DancePositions& dance, const AmateurDance& item) {
 }
 
 }  // namespace
+
+DancePositions dance_positions(const std::string& name, const std::filesystem::path& source, const motion::BvhFile& bvh,
+                               const motion::CanonicalJoints& canonical) {
+  const motion::Motion m = motion::motion_from_bvh(bvh);
+  DancePositions dance;
+  dance.name = name;
+  dance.bvh = source;
+  dance.skeleton = m.skeleton;
+  dance.fps = m.fps;
+  dance.frames = m.frames;
+  dance.canonical = canonical;
+  dance.global = motion::global_positions(m);
+  return dance;
+}
+
+DanceSet with_predictions(DanceSet set, const std::filesystem::path& pred_dir) {
+  for (AmateurDanceData& amateur : set.amateurs) {
+    const std::string& name = amateur.positions.name;
+    const std::filesystem::path bvh = pred_dir / (name + ".bvh");
+    const std::filesystem::path alignment = pred_dir / (name + ".alignment.npy");
+    if (!std::filesystem::is_regular_file(bvh)) throw Error(bvh.string(), "no enhanced dance for " + name + " (enhance --out " + pred_dir.string() + ")");
+    DancePositions predicted = read_positions(name, bvh);
+    if (predicted.skeleton.names != amateur.positions.skeleton.names)
+      throw Error(bvh.string(), "joints differ from those of the amateur dance it was made from");
+    if (predicted.frames != amateur.positions.frames)
+      throw Error(bvh.string(), std::to_string(predicted.frames) + " frames, but " + name + " has " +
+                                    std::to_string(amateur.positions.frames));
+    predicted.canonical = amateur.positions.canonical;
+    amateur.alignment = io::read_npy(alignment).to<double>();
+    if (amateur.alignment.size() != amateur.gt_index.size())
+      throw Error(alignment.string(), std::to_string(amateur.alignment.size()) + " frames, but " + name + " has " +
+                                          std::to_string(amateur.gt_index.size()));
+    amateur.positions = std::move(predicted);
+  }
+  return set;
+}
 
 std::vector<Eigen::Vector3d> root_centred(const DancePositions& dance) {
   const auto joints = static_cast<std::size_t>(dance.skeleton.joint_count());

@@ -1,4 +1,5 @@
-# Errors, .npy files, atomic output files, progress reporting, YAML configs, tool scaffolding.
+# Errors, .npy files, atomic output files, progress reporting, YAML configs, tool scaffolding,
+# base64 and PNG.
 target_sources(dancepro PRIVATE
   error.cpp
   npy.cpp
@@ -6,4 +7,6 @@ target_sources(dancepro PRIVATE
   progress.cpp
   config.cpp
   tool.cpp
+  base64.cpp
+  png.cpp
 )

@@ -10,12 +10,14 @@ target_sources(dancepro PRIVATE
   rotations.cpp
   forward_kinematics.cpp
   canonical.cpp
+  canonical_rig.cpp
   joint_map.cpp
   bone_directions.cpp
   motion_features.cpp
   rotations_from_directions.cpp
   jacobian_ik.cpp
   resample.cpp
+  foot_lock.cpp
 )
 # The joint map presets ship in the source tree (configs/skeletons/, joint_map.hpp).
 set_source_files_properties(joint_map.cpp TARGET_DIRECTORY dancepro PROPERTIES

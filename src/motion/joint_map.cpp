@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <sstream>
 
@@ -19,25 +20,35 @@ namespace {
 
 long line_of(const YAML::Node& node) { return node.Mark().line + 1; }
 
-std::vector<std::string> names_of(const YAML::Node& value, const std::string& source,
-                                  std::string_view role) {
-  std::vector<std::string> names;
-  if (value.IsScalar()) {
-    names.push_back(value.as<std::string>());
-  } else if (value.IsSequence()) {
-    for (const YAML::Node& item : value) {
-      if (!item.IsScalar()) {
-        throw Error(source, line_of(item),
-                    "role '" + std::string(role) + "': expected a joint name");
-      }
-      names.push_back(item.as<std::string>());
+// The names of one role: a joint name, an End Site `{end_site: JOINT}`, or a list of them.
+void read_role(const YAML::Node& value, const std::string& source, int role, JointMap& map) {
+  const std::string role_name(kCanonicalRoles[role]);
+  auto& joints = map.candidates[role];
+  auto& end_sites = map.end_site_candidates[role];
+  const auto read_one = [&](const YAML::Node& item) {
+    if (item.IsScalar()) {
+      joints.push_back(item.as<std::string>());
+      if (joints.back().empty()) throw Error(source, line_of(item), "role '" + role_name + "': empty joint name");
+      return;
     }
+    if (item.IsMap() && item.size() == 1 && item["end_site"] && item["end_site"].IsScalar()) {
+      if (!is_tip_role(role))
+        throw Error(source, line_of(item),
+                    "role '" + role_name + "' is not a tip (toe, head, hand tip): it cannot be an End Site");
+      end_sites.push_back(item["end_site"].as<std::string>());
+      if (end_sites.back().empty()) throw Error(source, line_of(item), "role '" + role_name + "': empty joint name");
+      return;
+    }
+    throw Error(source, line_of(item),
+                "role '" + role_name + "': expected a joint name or {end_site: JOINT}");
+  };
+  if (value.IsSequence()) {
+    for (const YAML::Node& item : value) read_one(item);
+  } else if (!value.IsNull()) {
+    read_one(value);
   }
-  if (names.empty() || std::any_of(names.begin(), names.end(), [](auto& n) { return n.empty(); })) {
-    throw Error(source, line_of(value),
-                "role '" + std::string(role) + "': expected a joint name or a list of them");
-  }
-  return names;
+  if (joints.empty() && end_sites.empty())
+    throw Error(source, line_of(value), "role '" + role_name + "': expected a joint name or a list of them");
 }
 
 void read_joints(const YAML::Node& joints, JointMap& map) {
@@ -50,7 +61,7 @@ void read_joints(const YAML::Node& joints, JointMap& map) {
       throw Error(map.source, line_of(entry.first), "unknown canonical role '" + role + "'");
     if (seen[c]) throw Error(map.source, line_of(entry.first), "role '" + role + "' given twice");
     seen[c] = true;
-    map.candidates[c] = names_of(entry.second, map.source, role);
+    read_role(entry.second, map.source, c, map);
   }
   for (int c = 0; c < kCanonicalJointCount; ++c) {
     if (!seen[c]) {
@@ -65,14 +76,34 @@ std::string_view without_namespace(std::string_view name) {
   return colon == std::string_view::npos ? name : name.substr(colon + 1);
 }
 
-int find_joint(const JointMap& map, const Skeleton& skeleton, int role) {
-  for (const std::string& wanted : map.candidates[role]) {
-    for (int j = 0; j < skeleton.joint_count(); ++j) {
-      const std::string_view name = skeleton.names[j];
-      if ((map.ignore_namespace ? without_namespace(name) : name) == wanted) return j;
+bool same_name_ignoring_case(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+// The first of `wanted` that the skeleton has, compared exactly, else ignoring case (exporters
+// disagree on "LeftUpLeg" and "leftUpLeg"); `accept` filters the joints that may answer.
+int find_named(const JointMap& map, const Skeleton& skeleton, const std::vector<std::string>& wanted,
+               const auto& accept) {
+  for (const bool exact : {true, false}) {
+    for (const std::string& name : wanted) {
+      for (int j = 0; j < skeleton.joint_count(); ++j) {
+        const std::string_view have = map.ignore_namespace ? without_namespace(skeleton.names[j]) : skeleton.names[j];
+        if ((exact ? have == name : same_name_ignoring_case(have, name)) && accept(j)) return j;
+      }
     }
   }
   return -1;
+}
+
+int find_joint(const JointMap& map, const Skeleton& skeleton, int role) {
+  return find_named(map, skeleton, map.candidates[role], [](int) { return true; });
+}
+
+int find_end_site(const JointMap& map, const Skeleton& skeleton, int role) {
+  return find_named(map, skeleton, map.end_site_candidates[role],
+                    [&](int j) { return skeleton.end_site(j).has_value(); });
 }
 
 std::string joined(const std::vector<std::string>& names) {
@@ -153,7 +184,7 @@ JointMap load_joint_map(std::string_view preset_or_path) {
 std::vector<int> JointMapMatch::missing() const {
   std::vector<int> roles;
   for (int c = 0; c < kCanonicalJointCount; ++c) {
-    if (joints[c] < 0) roles.push_back(c);
+    if (joints[c] < 0 && end_sites[c] < 0) roles.push_back(c);
   }
   return roles;
 }
@@ -162,7 +193,10 @@ bool JointMapMatch::complete() const { return missing().empty() && misplaced.emp
 
 JointMapMatch match_joint_map(const JointMap& map, const Skeleton& skeleton) {
   JointMapMatch match;
-  for (int c = 0; c < kCanonicalJointCount; ++c) match.joints[c] = find_joint(map, skeleton, c);
+  for (int c = 0; c < kCanonicalJointCount; ++c) {
+    match.joints[c] = find_joint(map, skeleton, c);
+    match.end_sites[c] = match.joints[c] < 0 ? find_end_site(map, skeleton, c) : -1;
+  }
   // role_of[j]: the role that joint j plays, or −1.
   std::vector<int> role_of(static_cast<std::size_t>(skeleton.joint_count()), -1);
   for (int c = 0; c < kCanonicalJointCount; ++c) {
@@ -175,8 +209,11 @@ JointMapMatch match_joint_map(const JointMap& map, const Skeleton& skeleton) {
     }
   }
   for (int c = 1; c < kCanonicalJointCount; ++c) {
-    const int j = match.joints[c];
     const int parent_joint = match.joints[kCanonicalParents[c]];
+    // An End Site is the tip of its own joint, which must play the parent role.
+    if (match.end_sites[c] >= 0 && parent_joint >= 0 && match.end_sites[c] != parent_joint)
+      match.misplaced.push_back(c);
+    const int j = match.joints[c];
     if (j < 0 || parent_joint < 0 || role_of[j] != c) continue;
     int up = skeleton.parents[j];
     while (up >= 0 && role_of[up] < 0) up = skeleton.parents[up];
@@ -188,13 +225,20 @@ JointMapMatch match_joint_map(const JointMap& map, const Skeleton& skeleton) {
   return match;
 }
 
+std::string role_candidates_text(const JointMap& map, int role) {
+  std::vector<std::string> names = map.candidates[role];
+  for (const std::string& joint : map.end_site_candidates[role]) names.push_back("End Site of " + joint);
+  return joined(names);
+}
+
 CanonicalJoints resolve_canonical_joints(const JointMap& map, const Skeleton& skeleton,
                                          const std::string& skeleton_source) {
   const JointMapMatch match = match_joint_map(map, skeleton);
-  for (const int c : match.missing()) {
+  for (int c = 0; c < kCanonicalJointCount; ++c) {
+    if (match.joints[c] >= 0) continue;
     throw Error(skeleton_source, "no joint for canonical role '" + std::string(kCanonicalRoles[c]) +
                                      "' (joint map " + map.source + " looks for " +
-                                     joined(map.candidates[c]) + ")");
+                                     role_candidates_text(map, c) + ")");
   }
   for (const int c : match.misplaced) {
     const int p = kCanonicalParents[c];
@@ -214,6 +258,20 @@ std::optional<JointMap> detect_joint_map(const Skeleton& skeleton) {
     if (match_joint_map(map, skeleton).complete()) return map;
   }
   return std::nullopt;
+}
+
+std::optional<std::pair<JointMap, JointMapMatch>> best_joint_map(const Skeleton& skeleton) {
+  std::optional<std::pair<JointMap, JointMapMatch>> best;
+  std::size_t best_found = 0;
+  for (const std::string& name : joint_map_presets()) {
+    JointMap map = load_joint_map(name);
+    JointMapMatch match = match_joint_map(map, skeleton);
+    const std::size_t found = kCanonicalJointCount - match.missing().size();
+    if (!match.misplaced.empty() || 2 * found < kCanonicalJointCount || found <= best_found) continue;
+    best_found = found;
+    best.emplace(std::move(map), std::move(match));
+  }
+  return best;
 }
 
 }  // namespace dancepro::motion

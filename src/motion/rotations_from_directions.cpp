@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <algorithm>
 
 #include "dancepro/io/error.hpp"
 #include "dancepro/motion/forward_kinematics.hpp"
@@ -28,7 +29,16 @@ struct Plan {
   int hips = 0;  // skeleton index of the canonical hips
 };
 
-Plan make_plan(const Skeleton& skeleton, const CanonicalJoints& canonical) {
+// The canonical parent whose joint aims bone c: the nearest canonical ancestor that is not a
+// pass-through joint.
+int aiming_role(int c, const CanonicalJoints& canonical, std::span<const int> pass_through) {
+  int p = kCanonicalParents[c];
+  while (p > 0 && std::find(pass_through.begin(), pass_through.end(), canonical[p]) != pass_through.end())
+    p = kCanonicalParents[p];
+  return p;
+}
+
+Plan make_plan(const Skeleton& skeleton, const CanonicalJoints& canonical, std::span<const int> pass_through) {
   const int n = skeleton.joint_count();
   Plan plan;
   plan.aims.resize(static_cast<std::size_t>(n));
@@ -37,22 +47,29 @@ Plan make_plan(const Skeleton& skeleton, const CanonicalJoints& canonical) {
   for (int j = 0; j < n; ++j) {
     if (skeleton.parents[j] >= 0) ++children[skeleton.parents[j]];
   }
+  const auto passes = [&](int c) {
+    return std::find(pass_through.begin(), pass_through.end(), canonical[c]) != pass_through.end();
+  };
   std::vector<int> canonical_children(kCanonicalJointCount, 0);
-  for (int c = 1; c < kCanonicalJointCount; ++c) ++canonical_children[kCanonicalParents[c]];
+  for (int c = 1; c < kCanonicalJointCount; ++c)
+    if (!passes(c)) ++canonical_children[aiming_role(c, canonical, pass_through)];
   for (int c = 1; c < kCanonicalJointCount; ++c) {
-    const int start = canonical[kCanonicalParents[c]];
+    if (passes(c)) continue;  // its bone is aimed together with its child's
+    const int aimer = aiming_role(c, canonical, pass_through);
+    const int start = canonical[aimer];
     BoneChain chain{c, {}};
     for (int j = canonical[c]; j != start; j = skeleton.parents[j]) {
       if (j < 0) {
         throw Error("rotations_from_positions: canonical joint '" +
                     std::string(kCanonicalRoles[c]) + "' does not descend from '" +
-                    std::string(kCanonicalRoles[kCanonicalParents[c]]) + "'");
+                    std::string(kCanonicalRoles[aimer]) + "'");
       }
       chain.path.insert(chain.path.begin(), j);
     }
-    if (canonical_children[kCanonicalParents[c]] > 1) {
+    if (canonical_children[aimer] > 1) {
       for (std::size_t i = chain.path.size() - 1; i-- > 0;) {
-        if (children[chain.path[i]] != 1) continue;
+        const bool passing = std::find(pass_through.begin(), pass_through.end(), chain.path[i]) != pass_through.end();
+        if (children[chain.path[i]] != 1 || passing) continue;
         const auto rest = chain.path.begin() + static_cast<std::ptrdiff_t>(i) + 1;
         plan.aims[chain.path[i]].push_back(BoneChain{c, std::vector<int>(rest, chain.path.end())});
         break;
@@ -134,13 +151,14 @@ void solve_frame(const Skeleton& skeleton, const Plan& plan,
 }  // namespace
 
 Motion rotations_from_positions(const Motion& reference, const CanonicalJoints& canonical,
-                                std::span<const Eigen::Vector3d> canonical_positions) {
+                                std::span<const Eigen::Vector3d> canonical_positions,
+                                std::span<const int> pass_through) {
   if (canonical_positions.size() !=
       static_cast<std::size_t>(reference.frames) * kCanonicalJointCount) {
     throw Error("rotations_from_positions: " + std::to_string(canonical_positions.size()) +
                 " positions for " + std::to_string(reference.frames) + " frames of 21 joints");
   }
-  const Plan plan = make_plan(reference.skeleton, canonical);
+  const Plan plan = make_plan(reference.skeleton, canonical, pass_through);
   Motion out = reference;
   Scratch scratch(reference.joint_count());
   std::array<Eigen::Vector3d, kCanonicalJointCount> targets;
@@ -154,7 +172,8 @@ Motion rotations_from_positions(const Motion& reference, const CanonicalJoints& 
 }
 
 Motion rotations_from_directions(const Motion& reference, const CanonicalJoints& canonical,
-                                 std::span<const Eigen::Vector3d> directions) {
+                                 std::span<const Eigen::Vector3d> directions,
+                                 std::span<const int> pass_through) {
   if (directions.size() != static_cast<std::size_t>(reference.frames) * kCanonicalBoneCount) {
     throw Error("rotations_from_directions: " + std::to_string(directions.size()) +
                 " directions for " + std::to_string(reference.frames) + " frames of 20 bones");
@@ -178,7 +197,7 @@ Motion rotations_from_directions(const Motion& reference, const CanonicalJoints&
       if (norm > 0) p[c] += d[c - 1] * (length / norm);
     }
   }
-  return rotations_from_positions(reference, canonical, targets);
+  return rotations_from_positions(reference, canonical, targets, pass_through);
 }
 
 }  // namespace dancepro::motion

@@ -13,6 +13,11 @@ int Skeleton::find(std::string_view name) const {
   return it == names.end() ? -1 : static_cast<int>(it - names.begin());
 }
 
+std::optional<Eigen::Vector3d> Skeleton::end_site(int j) const {
+  if (j < 0 || static_cast<std::size_t>(j) >= end_sites.size()) return std::nullopt;
+  return end_sites[static_cast<std::size_t>(j)];
+}
+
 Skeleton skeleton_from_bvh(const BvhFile& bvh) {
   if (bvh.joints.empty()) throw Error("the BVH hierarchy has no joint");
   const auto roots = std::count_if(bvh.joints.begin(), bvh.joints.end(),
@@ -25,10 +30,12 @@ Skeleton skeleton_from_bvh(const BvhFile& bvh) {
   skeleton.names.reserve(bvh.joints.size());
   skeleton.parents.reserve(bvh.joints.size());
   skeleton.offsets.reserve(bvh.joints.size());
+  skeleton.end_sites.reserve(bvh.joints.size());
   for (const BvhJoint& joint : bvh.joints) {
     skeleton.names.push_back(joint.name);
     skeleton.parents.push_back(joint.parent);
     skeleton.offsets.push_back(joint.offset);
+    skeleton.end_sites.push_back(joint.end_site);
   }
   return skeleton;
 }

@@ -5,6 +5,7 @@ target_sources(dancepro_torch PRIVATE
   autocast.cpp
   batch_prefetcher.cpp
   checkpoint.cpp
+  dance_inference.cpp
   enhance_training.cpp
   epoch_loop.cpp
   metrics_log.cpp

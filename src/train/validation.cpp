@@ -4,12 +4,11 @@
 
 #include <numeric>
 
-#include "dancepro/data/batch.hpp"
 #include "dancepro/eval/pose_error.hpp"
 #include "dancepro/eval/time_error.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/motion/bone_directions.hpp"
-#include "dancepro/train/autocast.hpp"
+#include "dancepro/train/dance_inference.hpp"
 
 namespace dancepro::train {
 namespace {
@@ -55,29 +54,16 @@ double mean_time_error(std::span<const align::Path> paths, const data::TrainingS
 double mean_pose_error(nn::EnhanceNet& net, const data::TrainingSet& set,
                        std::span<const data::SparseAlignment> alignments, bool identity_padding,
                        const c10::Device& device, bool bf16) {
-  const bool was_training = net->is_training();
-  net->eval();
-  torch::NoGradGuard no_grad;
+  if (!alignments.empty() && alignments.size() != static_cast<std::size_t>(set.size()))
+    throw Error("mean_pose_error: one alignment per copy of the set");
   std::vector<double> errors;
   for (int e = 0; e < set.size(); ++e) {
-    const int frames = set.frames(e);
-    const int examples[] = {e};
-    const data::CropWindow windows[] = {{0, frames}};
-    const data::Batch batch = data::make_batch(
-        set, examples, windows,
-        data::enhance_request(8 * ((frames - 1) / 8) + 128, net->downsampling(), identity_padding),
-        alignments);
-    torch::Tensor output;
-    {
-      AutocastScope autocast(device, bf16);
-      output = net->forward(batch.amateur_directions.to(device), batch.alignment.to(device), batch.padding.to(device));
-    }
-    // [1, 60, T̄] → frames × 60.
-    const torch::Tensor directions = output[0].narrow(1, 0, frames).t().to(torch::kFloat32).cpu().contiguous();
-    const auto& professional = set.dances.professionals[set.dances.amateurs[e].professional];
-    errors.push_back(pose_error_of(directions.data_ptr<float>(), professional));
+    const data::AmateurCopy& copy = set.dances.amateurs[e];
+    const std::vector<float> directions =
+        enhance_directions(net, copy.directions, set.frames(e), alignments.empty() ? set.gt_alignment[e] : alignments[e],
+                           identity_padding, device, bf16);
+    errors.push_back(pose_error_of(directions.data(), set.dances.professionals[copy.professional]));
   }
-  if (was_training) net->train();
   return mean_of(errors);
 }
 

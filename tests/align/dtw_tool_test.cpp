@@ -11,14 +11,9 @@
 namespace dancepro::align {
 namespace {
 
-// The path in single quotes, for the shell.
-std::string quoted(const std::filesystem::path& path) {
-  std::string text = path.string();
-  text.insert(text.begin(), '\'');
-  text.push_back('\'');
-  return text;
-}
+using dancepro::test::quoted;
 
+// The path in single quotes, for the shell.
 TEST(DtwTool, WritesTheGoldenPathAndPrintsTheTotalCost) {
   const nlohmann::json golden_case = test::golden_dtw_case("band_rand_50x70_librosa_rad0.1");
   const auto out = dancepro::test::output_dir("dtw") / "path.npy";

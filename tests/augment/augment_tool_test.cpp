@@ -10,13 +10,13 @@
 namespace dancepro::augment {
 namespace {
 
+using dancepro::test::quoted;
+
 namespace fs = std::filesystem;
 
 std::string augment_command(const std::string& arguments) {
   return "'" + test::tool_path("augment").string() + "' --no-progress " + arguments;
 }
-
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
 const fs::path kShared = test::shared_dir() / "data/aistpp";
 

@@ -7,6 +7,7 @@
 #include "dancepro/eval/pose_error.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/motion/bone_directions.hpp"
+#include "support/amateur_val.hpp"
 #include "support/test_paths.hpp"
 
 namespace dancepro::data::testing_data {
@@ -22,22 +23,11 @@ std::vector<Eigen::Vector3d> positions(const std::vector<float>& d, const Profes
 
 }  // namespace
 
-const std::filesystem::path& amateur_val_bvh_dir() {
-  static const std::filesystem::path dir = [] {
-    const auto out = test::output_dir("amateur_val_bvh");
-    const std::string command = "tar -xJf '" + (test::shared_dir() / "data/amateur_val/bvh.tar.xz").string() +
-                                "' -C '" + out.string() + "'";
-    if (test::run_command(command) != 0) throw Error(command, "failed");
-    return out;
-  }();
-  return dir;
-}
-
 const DanceSet& amateur_val_set() {
   static const DanceSet set = [] {
     AugmentOutputSource source;
     source.manifest = test::shared_dir() / "data/amateur_val/manifest.json";
-    source.amateur_dir = amateur_val_bvh_dir();
+    source.amateur_dir = test::amateur_val_bvh_dir();
     source.read_amateur_bvh = true;
     return read_augment_output(source, audio::exact_preset());
   }();

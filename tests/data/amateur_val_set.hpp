@@ -9,10 +9,8 @@
 
 namespace dancepro::data::testing_data {
 
-// Unpacks the copies' BVH archive under the build tree on first use (a few seconds).
+// Read once per test process; the copies' BVHs come from test::amateur_val_bvh_dir().
 const DanceSet& amateur_val_set();
-// Where that archive was unpacked (<name>_<k>.bvh).
-const std::filesystem::path& amateur_val_bvh_dir();
 
 // PoseError (DESIGN §6.7 default) between two direction arrays (frames × 60) of `professional`'s
 // skeleton: root-centred positions of the 20 non-root canonical joints, mean over frames and joints.

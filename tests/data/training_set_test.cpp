@@ -5,6 +5,7 @@
 #include <set>
 
 #include "amateur_val_set.hpp"
+#include "support/amateur_val.hpp"
 #include "dancepro/data/music_features.hpp"
 #include "dancepro/motion/bvh.hpp"
 #include "dancepro/motion/forward_kinematics.hpp"
@@ -23,7 +24,7 @@ TEST(TrainingSet, MotionFeaturesEqualThoseOfTheBvhsForwardKinematics) {
   const std::string name = one.amateurs[0].name;
   const TrainingSet set = prepare_training_set(one, 1);
   const motion::Motion m = motion::motion_from_bvh(
-      motion::read_bvh(testing_data::amateur_val_bvh_dir() / (name + ".bvh")));
+      motion::read_bvh(test::amateur_val_bvh_dir() / (name + ".bvh")));
   const auto expected = motion::motion_features(
       motion::select_canonical(motion::global_positions(m), m.joint_count(), motion::kAistppCanonicalJoints));
   ASSERT_EQ(set.motion_features[0].size(), expected.size());

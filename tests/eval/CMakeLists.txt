@@ -10,10 +10,9 @@ dancepro_test_suite(eval SOURCES
   beat_align_test.cpp
   amateur_manifest_test.cpp
   dance_set_test.cpp
-  untouched_input_test.cpp
-  untouched_input_report_test.cpp
+  set_metrics_test.cpp
+  set_report_test.cpp
   eval_tool_test.cpp
-  amateur_val.cpp
 )
 # The shipped configs (configs/eval/).
 target_compile_definitions(test_eval PRIVATE DANCEPRO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "amateur_val.hpp"
+#include "support/amateur_val.hpp"
 #include "dancepro/audio/decode.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/npy.hpp"

@@ -6,19 +6,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "amateur_val.hpp"
+#include "support/amateur_val.hpp"
 #include "support/test_paths.hpp"
 
 namespace dancepro::eval {
 namespace {
 
-// Built by appending: GCC 12's -Wrestrict misfires on "'" + std::string (GCC bug 105329).
-std::string quoted(const std::filesystem::path& path) {
-  std::string text(1, '\'');
-  text += path.string();
-  text += '\'';
-  return text;
-}
+using dancepro::test::quoted;
 
 std::string eval_command(const std::string& arguments) {
   return quoted(dancepro::test::tool_path("eval")) + " --manifest " +
@@ -37,7 +31,7 @@ TEST(EvalTool, PrintsAndWritesTheUntouchedInputMetricsOfAmateurVal) {
   const auto report = nlohmann::json::parse(std::ifstream(json_path));
   const auto& reference = test::amateur_val_reference();
   const double fid_k = reference["fid_k"]["amateur80_vs_proval20"]["21joints"]["gt_norm"];
-  EXPECT_NEAR(report["metrics"]["fid_k"].get<double>(), fid_k, 5e-6 * fid_k);  // see untouched_input_test.cpp
+  EXPECT_NEAR(report["metrics"]["fid_k"].get<double>(), fid_k, 5e-6 * fid_k);  // see set_metrics_test.cpp
   EXPECT_EQ(report["dances"].size(), 80u);
   EXPECT_EQ(report["options"]["fid_g"], false);
 }

@@ -13,7 +13,7 @@
 #include "dancepro/motion/canonical.hpp"
 #include "dancepro/motion/forward_kinematics.hpp"
 #include "dancepro/motion/motion.hpp"
-#include "amateur_val.hpp"
+#include "support/amateur_val.hpp"
 #include "support/test_paths.hpp"
 
 namespace dancepro::eval {
@@ -133,7 +133,7 @@ Eigen::MatrixXd split_features(const std::string& split) {
 
 // DESIGN §6.7's different-dance baseline: the 20 professional test dances against the 20 val
 // dances, both normalisations, as ../shared/data/amateur_val/metrics.json gives them (5e-6: see
-// untouched_input_test.cpp on scipy's sqrtm).
+// set_metrics_test.cpp on scipy's sqrtm).
 TEST(KineticFeatures, ProfessionalTestAgainstValGivesTheReferenceFid) {
   const Eigen::MatrixXd test_set = split_features("test");
   const Eigen::MatrixXd val_set = split_features("val");

@@ -10,12 +10,14 @@ dancepro_test_suite(motion SOURCES
   rotations_test.cpp
   forward_kinematics_test.cpp
   canonical_test.cpp
+  canonical_rig_test.cpp
   joint_map_test.cpp
   bone_directions_test.cpp
   motion_features_test.cpp
   rotations_from_directions_test.cpp
   jacobian_ik_test.cpp
   resample_test.cpp
+  foot_lock_test.cpp
   features_dance_tool_test.cpp
 )
 add_dependencies(test_motion inspect features)  # the *_tool_test.cpp files run them

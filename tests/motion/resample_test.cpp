@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 #include <random>
 
@@ -35,6 +36,32 @@ TEST(Resample, DoublingThenHalvingIsTheIdentity) {
   EXPECT_EQ(back.frames, motion.frames);
   EXPECT_EQ(back.rotations, motion.rotations);
   EXPECT_EQ(back.root_positions, motion.root_positions);
+}
+
+TEST(Retime, WholeSourceFramesAreCopiesAndOthersSlerpBetweenTheirNeighbours) {
+  const Motion motion = test::first_frames(test::load_motion(test::first_shared_dance()), 40);
+  const std::vector<double> source = {3, 3, 2.5, 39, 50, -2};  // repeats, backwards, past both ends
+  const Motion out = retime(motion, source);
+  ASSERT_EQ(out.frames, 6);
+  EXPECT_EQ(out.fps, motion.fps);
+  EXPECT_TRUE(std::equal(out.frame(0).begin(), out.frame(0).end(), motion.frame(3).begin()));
+  EXPECT_TRUE(std::equal(out.frame(1).begin(), out.frame(1).end(), motion.frame(3).begin()));
+  EXPECT_TRUE(std::equal(out.frame(4).begin(), out.frame(4).end(), motion.frame(39).begin()));  // clamped
+  EXPECT_TRUE(std::equal(out.frame(5).begin(), out.frame(5).end(), motion.frame(0).begin()));
+  for (int j = 0; j < motion.joint_count(); ++j) {
+    const Eigen::Quaterniond expected = motion.rotation(2, j).slerp(0.5, motion.rotation(3, j));
+    EXPECT_LT(out.rotation(2, j).angularDistance(expected), 1e-12);
+  }
+  EXPECT_EQ(out.root_positions[2], 0.5 * (motion.root_positions[2] + motion.root_positions[3]));
+  EXPECT_THROW(retime(motion, std::vector<double>{std::nan("")}), Error);
+}
+
+TEST(Resample, TheStepSnapsToWholeRatios) {
+  EXPECT_EQ(resample_step(1 / 0.016667, 60), 1.0);
+  EXPECT_EQ(resample_step(120, 60), 2.0);
+  EXPECT_EQ(resample_step(30, 60), 0.5);
+  EXPECT_DOUBLE_EQ(resample_step(50, 60), 50.0 / 60);
+  EXPECT_THROW(resample_step(0, 60), Error);
 }
 
 TEST(Resample, InBetweenFramesSlerpAlongTheShorterArc) {

@@ -30,6 +30,14 @@ std::filesystem::path tool_path(const std::string& tool) {
   return std::filesystem::path(DANCEPRO_BIN_DIR) / tool;
 }
 
+// Built by appending: GCC 12's -Wrestrict misfires on "'" + std::string (GCC bug 105329).
+std::string quoted(const std::filesystem::path& path) {
+  std::string text(1, '\'');
+  text += path.string();
+  text += '\'';
+  return text;
+}
+
 int run_command(const std::string& command, std::string* output) {
   FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return -1;

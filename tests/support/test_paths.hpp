@@ -18,6 +18,9 @@ std::filesystem::path output_dir(const std::string& name);
 // build/bin/<tool>
 std::filesystem::path tool_path(const std::string& tool);
 
+// A path in single quotes, for a shell command line (the test paths hold no quote).
+std::string quoted(const std::filesystem::path& path);
+
 // Runs a shell command, returns its exit code; stdout+stderr go to `output` when given.
 int run_command(const std::string& command, std::string* output = nullptr);
 

@@ -1,5 +1,5 @@
 // A set of amateur dances with their professional sources and ground-truth alignments, read into
-// memory once as FK positions: everything the set metrics need (untouched_input.hpp), so that
+// memory once as FK positions: everything the set metrics need (set_metrics.hpp), so that
 // several option sets can be evaluated without reading the files again.
 #pragma once
 
@@ -11,6 +11,7 @@
 
 #include "dancepro/eval/amateur_manifest.hpp"
 #include "dancepro/motion/canonical.hpp"
+#include "dancepro/motion/bvh.hpp"
 #include "dancepro/motion/skeleton.hpp"
 
 namespace dancepro::eval {
@@ -35,6 +36,10 @@ std::vector<Eigen::Vector3d> root_centred(const DancePositions& dance);
 struct AmateurDanceData {
   DancePositions positions;
   std::vector<double> gt_index;  // amateur frame per music frame (one per frame)
+  // For a dance that was aligned (enhance's output): per music frame, the amateur frame the
+  // alignment shows (enhance --alignment-out), compared with gt_index for TimeError. Empty for
+  // the untouched input, whose alignment is the identity.
+  std::vector<double> alignment;
   std::size_t professional = 0;  // index into DanceSet::professionals
   std::vector<int> music_beats;  // beat frames of its song (empty unless loaded)
 };
@@ -60,6 +65,15 @@ struct DanceSetOptions {
 // manifest, a skeleton the map does not fit, an amateur whose joints differ from its
 // professional's, or a missing song_file when music beats are asked for.
 DanceSet load_dance_set(const AmateurManifest& manifest, const DanceSetOptions& options = {});
+
+// The set with each amateur dance replaced by what `enhance` made of it: <pred_dir>/<name>.bvh
+// (the same skeleton and frame count) and its alignment <pred_dir>/<name>.alignment.npy. Throws
+// dancepro::Error naming the file for a missing or mismatched output.
+DanceSet with_predictions(DanceSet set, const std::filesystem::path& pred_dir);
+
+// DancePositions of a BVH already in memory (what `eval --model` evaluates without files).
+DancePositions dance_positions(const std::string& name, const std::filesystem::path& source, const motion::BvhFile& bvh,
+                               const motion::CanonicalJoints& canonical);
 
 // The beat frames of a whole song as frames at `fps` frames per second, from the audio module's
 // beat tracker with the `exact` preset (DESIGN §6.6, §6.7: 60 fps, hop = sample_rate / 60, so

@@ -54,6 +54,14 @@ using BoneLengths = std::array<double, kCanonicalJointCount>;
 // The canonical role whose name is `role`, or −1.
 int canonical_role_index(std::string_view role);
 
+// Whether canonical joint c ends a chain (no canonical joint has it as parent): the toes, the
+// head and the hand tips — the roles that a skeleton may carry only as End Sites.
+constexpr bool is_tip_role(int c) {
+  for (const int parent : kCanonicalParents)
+    if (parent == c) return false;
+  return c >= 0 && c < kCanonicalJointCount;
+}
+
 // Bone lengths of `skeleton` in its rest pose (all rotations identity): the distance between the
 // rest positions of each canonical joint and its canonical parent. Where the joints skipped
 // between them have zero offsets (AIST++, CMU) this is |offset| of the canonical joint, the ℓ of

@@ -28,6 +28,11 @@
 // Each bone is aimed from where its parent actually is at the target *position* (the directions
 // chained from the hips with the bone lengths, as `get_glb` does), so an inconsistent input
 // leaves errors that do not accumulate down the chain.
+//
+// `pass_through` lists canonical joints that have no rotation of their own (a rig's synthesised
+// middle spine or neck joint, canonical_rig.hpp): they keep the reference's rotation, and the
+// bone from their canonical parent to their canonical child is aimed as one, at the child's
+// target.
 #pragma once
 
 #include <Eigen/Core>
@@ -47,11 +52,13 @@ namespace dancepro::motion {
 // (unit, each in the hemisphere of the reference's); root positions, fps and skeleton unchanged.
 // Throws dancepro::Error when the frame counts differ.
 Motion rotations_from_directions(const Motion& reference, const CanonicalJoints& canonical,
-                                 std::span<const Eigen::Vector3d> directions);
+                                 std::span<const Eigen::Vector3d> directions,
+                                 std::span<const int> pass_through = {});
 
 // The same from target positions of the 21 canonical joints (reference.frames × 21, global or
 // root-relative: only their differences from the hips are used).
 Motion rotations_from_positions(const Motion& reference, const CanonicalJoints& canonical,
-                                std::span<const Eigen::Vector3d> canonical_positions);
+                                std::span<const Eigen::Vector3d> canonical_positions,
+                                std::span<const int> pass_through = {});
 
 }  // namespace dancepro::motion

@@ -1,12 +1,6 @@
-// The alignment network's DTW paths over a set of pairs (DESIGN §5.5): for each copy, the
-// affinity between its amateur motion and its music latents, min–max normalised as the authors
-// do, and the authors' DTW on the copy's L × L block. Used for the alignment stage's validation
-// (TimeError) and for the enhancement network's fine-tuning and pipeline validation.
-//
-// Each copy runs alone, padded to T̄ = L + 48 rounded up to 8 frames: the alignment network's
-// real outputs do not depend on the padding from L + 48 on (DESIGN §5.4), and with padding in
-// the block the normalisation's minimum is 0, so the path is the one the authors' T̄ = 3,000
-// batch of one gives.
+// The alignment network's DTW paths over a set of pairs (DESIGN §5.5): each copy alone through
+// predict_alignment (dance_inference.hpp). Used for the alignment stage's validation (TimeError)
+// and for the enhancement network's fine-tuning and pipeline validation.
 #pragma once
 
 #include <span>
@@ -19,17 +13,9 @@
 #include "dancepro/data/alignment.hpp"
 #include "dancepro/data/training_set.hpp"
 #include "dancepro/nn/align_net.hpp"
+#include "dancepro/train/dance_inference.hpp"
 
 namespace dancepro::train {
-
-enum class DtwPlace {
-  Cpu,   // align::dtw on the host (float64 accumulation)
-  Cuda,  // align::dtw_cuda on the device, batched (identical paths); CUDA builds only
-};
-
-// "auto" (CUDA when `device` is CUDA and the build has the kernel), "cpu" or "cuda"; throws
-// dancepro::Error for "cuda" in a build or on a device without it.
-DtwPlace parse_dtw_place(const std::string& name, const c10::Device& device);
 
 // One path per copy of `set`, in order. `net` is used in eval mode without gradients (its mode
 // is restored). `bf16` autocasts the encoders on CUDA (the affinity is taken in float32 from their outputs). Shows a

@@ -1,4 +1,4 @@
-#include "dancepro/eval/untouched_input.hpp"
+#include "dancepro/eval/set_metrics.hpp"
 
 #include "dancepro/eval/geometric_features.hpp"
 #include "dancepro/eval/pose_error.hpp"
@@ -15,7 +15,7 @@ struct DanceFeatures {
   double metres_per_unit = 0;
 };
 
-DanceFeatures features_of(const DancePositions& dance, const UntouchedInputOptions& options) {
+DanceFeatures features_of(const DancePositions& dance, const EvalOptions& options) {
   DanceFeatures f;
   KineticFeatureOptions kinetic = options.kinetic;
   kinetic.frame_time = 1.0 / dance.fps;
@@ -36,7 +36,7 @@ Eigen::MatrixXd stack(const std::vector<DanceFeatures>& features, Eigen::VectorX
 }
 
 double dance_pose_error(const DancePositions& amateur, const DancePositions& professional,
-                        const UntouchedInputOptions& options) {
+                        const EvalOptions& options) {
   // DESIGN §6.3: the 20 non-root canonical joints by default, all 21 with `--joints 21`.
   const std::span<const int> joints = options.pose_include_root ? std::span<const int>(amateur.canonical)
                                                                 : std::span<const int>(amateur.canonical).subspan(1);
@@ -53,9 +53,9 @@ double dance_beat_align(const DancePositions& dance, std::span<const int> music_
 
 }  // namespace
 
-UntouchedInputMetrics evaluate_untouched_input(const DanceSet& set, const UntouchedInputOptions& options) {
-  if (set.amateurs.empty()) throw Error("untouched input: no amateur dances to evaluate");
-  UntouchedInputMetrics result;
+SetMetrics evaluate_set(const DanceSet& set, const EvalOptions& options) {
+  if (set.amateurs.empty()) throw Error("evaluation: no dances to evaluate");
+  SetMetrics result;
   std::vector<std::int64_t> frames;
   std::vector<double> time_errors;
   std::vector<double> pose_errors;
@@ -67,7 +67,8 @@ UntouchedInputMetrics evaluate_untouched_input(const DanceSet& set, const Untouc
     DanceMetrics metrics;
     metrics.name = dance.name;
     metrics.frames = dance.frames;
-    metrics.time_error = time_error(identity_alignment(dance.frames), amateur.gt_index);
+    metrics.time_error = time_error(amateur.alignment.empty() ? identity_alignment(dance.frames) : amateur.alignment,
+                                    amateur.gt_index);
     const DancePositions& professional = set.professionals.at(amateur.professional);
     metrics.pose_error = dance_pose_error(dance, professional, options);
     if (set.has_music_beats) {

@@ -1,4 +1,4 @@
-#include "amateur_val.hpp"
+#include "support/amateur_val.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -8,23 +8,23 @@
 
 #include "support/test_paths.hpp"
 
-namespace dancepro::eval::test {
+namespace dancepro::test {
 
-std::filesystem::path amateur_val_folder() { return dancepro::test::shared_dir() / "data" / "amateur_val"; }
+std::filesystem::path amateur_val_folder() { return shared_dir() / "data" / "amateur_val"; }
 
 // ctest runs every test in its own process, so the archive is unpacked once per build tree, not
 // once per test: into a private folder that is then renamed into place (atomic, so parallel
 // tests never see half a folder; the loser of a race drops its copy).
 std::filesystem::path amateur_val_bvh_dir() {
   static const std::filesystem::path dir = [] {
-    const auto build = dancepro::test::tool_path("eval").parent_path().parent_path();
-    const auto target = build / "test-output" / "amateur_val_bvh";
+    const std::filesystem::path outputs(DANCEPRO_TEST_OUTPUT_DIR);
+    const auto target = outputs / "amateur_val_bvh";
     if (std::filesystem::exists(target)) return target;
-    const auto staging = build / "test-output" / ("amateur_val_bvh.tmp" + std::to_string(::getpid()));
+    const auto staging = outputs / ("amateur_val_bvh.tmp" + std::to_string(::getpid()));
     std::filesystem::remove_all(staging);
     std::filesystem::create_directories(staging);
     std::string output;
-    const int status = dancepro::test::run_command(
+    const int status = run_command(
         "tar -xJf '" + (amateur_val_folder() / "bvh.tar.xz").string() + "' -C '" + staging.string() + "'", &output);
     EXPECT_EQ(status, 0) << output;
     std::error_code ec;
@@ -40,4 +40,4 @@ const nlohmann::json& amateur_val_reference() {
   return metrics;
 }
 
-}  // namespace dancepro::eval::test
+}  // namespace dancepro::test

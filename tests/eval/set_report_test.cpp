@@ -1,4 +1,4 @@
-#include "dancepro/eval/untouched_input_report.hpp"
+#include "dancepro/eval/set_report.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,11 +7,11 @@
 namespace dancepro::eval {
 namespace {
 
-// A two-dance result, as evaluate_untouched_input would return it.
+// A two-dance result, as evaluate_set would return it.
 struct Example {
   AmateurManifest manifest;
-  UntouchedInputMetrics metrics;
-  UntouchedInputOptions options;
+  SetMetrics metrics;
+  EvalOptions options;
 };
 
 Example example() {
@@ -34,7 +34,7 @@ Example example() {
 
 TEST(UntouchedInputReport, TableShowsEachMetricWithItsOptions) {
   const Example e = example();
-  const std::string table = format_untouched_input_table(e.manifest, e.metrics, e.options, false);
+  const std::string table = format_set_table(e.manifest, e.metrics, e.options, false);
   EXPECT_NE(table.find("2 amateur dances of set/manifest.json (schema amateur_val) vs 2 professional"), std::string::npos) << table;
   EXPECT_NE(table.find("TimeError (frames)"), std::string::npos) << table;
   EXPECT_NE(table.find("PoseError (root-centred, 20 joints)"), std::string::npos) << table;
@@ -50,7 +50,7 @@ TEST(UntouchedInputReport, TableShowsTheBeatAlignScoreOfBothSides) {
   Example e = example();
   e.metrics.beat_align = 0.1642;
   e.metrics.professional_beat_align = 0.2246;
-  const std::string table = format_untouched_input_table(e.manifest, e.metrics, e.options, false);
+  const std::string table = format_set_table(e.manifest, e.metrics, e.options, false);
   EXPECT_NE(table.find("0.1642  (professional 0.2246)"), std::string::npos) << table;
 }
 
@@ -61,7 +61,7 @@ TEST(UntouchedInputReport, TableListsDancesOnRequestAndNamesTheOptions) {
   e.options.pooling = Pooling::Frames;
   e.options.kinetic.legacy_energy_expenditure = true;
   e.options.fid_normalisation = FeatureNormalisation::Union;
-  const std::string table = format_untouched_input_table(e.manifest, e.metrics, e.options, true);
+  const std::string table = format_set_table(e.manifest, e.metrics, e.options, true);
   EXPECT_NE(table.find("a_1"), std::string::npos) << table;
   EXPECT_NE(table.find("PoseError (global, 21 joints, frame-pooled)"), std::string::npos) << table;
   EXPECT_NE(table.find("legacy EE, union norm"), std::string::npos) << table;
@@ -71,7 +71,7 @@ TEST(UntouchedInputReport, TableCallsAFidWithUnscalableDimensionsIllDefined) {
   Example e = example();
   e.metrics.fid_g = 3e16;
   e.metrics.fid_g_unscalable = {27, 28};
-  const std::string table = format_untouched_input_table(e.manifest, e.metrics, e.options, false);
+  const std::string table = format_set_table(e.manifest, e.metrics, e.options, false);
   EXPECT_NE(table.find("ill-defined (3e+16): dimension(s) 27,28 constant in the reference set"), std::string::npos)
       << table;
 }
@@ -79,7 +79,7 @@ TEST(UntouchedInputReport, TableCallsAFidWithUnscalableDimensionsIllDefined) {
 TEST(UntouchedInputReport, JsonRecordsEveryOptionAndEveryDance) {
   Example e = example();
   e.options.pooling = Pooling::Frames;
-  const auto report = nlohmann::json::parse(format_untouched_input_json(e.manifest, e.metrics, e.options));
+  const auto report = nlohmann::json::parse(format_set_json(e.manifest, e.metrics, e.options));
   EXPECT_EQ(report["alignment"], "identity");
   const auto& options = report["options"];
   EXPECT_EQ(options["joint_map"], "aistpp");
@@ -103,7 +103,7 @@ TEST(UntouchedInputReport, JsonWritesAMetricNotComputedAsNull) {
   Example e = example();
   e.options.geometric = false;
   e.metrics.fid_g = std::numeric_limits<double>::quiet_NaN();
-  const auto report = nlohmann::json::parse(format_untouched_input_json(e.manifest, e.metrics, e.options));
+  const auto report = nlohmann::json::parse(format_set_json(e.manifest, e.metrics, e.options));
   EXPECT_TRUE(report["metrics"]["fid_g"].is_null());
   EXPECT_EQ(report["options"]["fid_g"], false);
 }

@@ -1,10 +1,12 @@
-// The metrics of the untouched amateur input against its professional source over a set of
-// dances (DESIGN §6.7 "Untouched input"): the reference values that an enhanced result is
-// compared with, and the faithfulness check of the augmentation (its amateur copies should
-// reproduce the shared amateur_val numbers).
+// The metrics of DESIGN §6.7 over a set of dances against their professional sources: for the
+// untouched amateur input (the reference an enhanced result is compared with, and the
+// faithfulness check of the augmentation, whose copies should reproduce the shared amateur_val
+// numbers) and for what `enhance` made of it.
 //
-// For the untouched input the alignment is the identity (amateur frame j at music frame j), and
-// poses are compared at the same frame index, so TimeError and PoseError need no model.
+// TimeError compares each dance's alignment with its gt_index: the identity for the untouched
+// input (amateur frame j at music frame j), the predicted alignment for an enhanced dance
+// (AmateurDanceData::alignment). Poses are compared at the same frame index: the untouched input
+// as it is, an enhanced dance in music time, which is what it is in.
 #pragma once
 
 #include <cstdint>
@@ -27,7 +29,7 @@ enum class PoseSpace {
   Global,       // FK positions with the root trajectory
 };
 
-struct UntouchedInputOptions {
+struct EvalOptions {
   PoseSpace pose_space = PoseSpace::RootCentred;
   bool pose_include_root = false;  // §6.7 `--joints 21`: the root too (0 error when root-centred)
   Pooling pooling = Pooling::PerDance;  // §6.7 `--pool frames`, for TimeError and PoseError
@@ -53,7 +55,7 @@ struct DanceMetrics {
   double professional_beat_align = std::numeric_limits<double>::quiet_NaN();
 };
 
-struct UntouchedInputMetrics {
+struct SetMetrics {
   std::vector<DanceMetrics> dances;  // in the set's order
   double time_error = 0;             // aggregated with options.pooling
   Summary time_error_spread;         // over dances
@@ -75,8 +77,8 @@ struct UntouchedInputMetrics {
   double smpl_metres_per_unit = std::numeric_limits<double>::quiet_NaN();  // FID_g's scale (1st dance)
 };
 
-// The metrics of every amateur of `set` (FID: against all of set.professionals). Needs at least
-// 2 amateurs and 2 professionals (a covariance each).
-UntouchedInputMetrics evaluate_untouched_input(const DanceSet& set, const UntouchedInputOptions& options = {});
+// The metrics of every amateur of `set` (FID: against all of set.professionals; NaN with fewer
+// than 2 amateurs or 2 professionals, which a covariance needs).
+SetMetrics evaluate_set(const DanceSet& set, const EvalOptions& options = {});
 
 }  // namespace dancepro::eval

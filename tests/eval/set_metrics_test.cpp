@@ -1,13 +1,13 @@
 // The untouched-input metrics on ../shared/data/amateur_val against the reference values its
 // metrics.json gives (DESIGN §6.7), for every option that has a reference.
-#include "dancepro/eval/untouched_input.hpp"
+#include "dancepro/eval/set_metrics.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 
-#include "amateur_val.hpp"
+#include "support/amateur_val.hpp"
 #include "dancepro/audio/decode.hpp"
 #include "dancepro/io/error.hpp"
 
@@ -40,8 +40,8 @@ DanceSet copy_k(int k) {
   return set;
 }
 
-UntouchedInputOptions without_fid_g() {
-  UntouchedInputOptions options;
+EvalOptions without_fid_g() {
+  EvalOptions options;
   options.geometric = false;
   return options;
 }
@@ -51,7 +51,7 @@ void expect_relative(double value, double expected, double relative, const std::
 }
 
 TEST(UntouchedInput, DefaultsReproduceTheAmateurValReference) {
-  const UntouchedInputMetrics m = evaluate_untouched_input(amateur_val(), without_fid_g());
+  const SetMetrics m = evaluate_set(amateur_val(), without_fid_g());
   ASSERT_EQ(m.dances.size(), 80u);
   EXPECT_EQ(m.reference_count, 20u);
   EXPECT_EQ(m.joint_map, "aistpp");
@@ -74,9 +74,9 @@ TEST(UntouchedInput, DefaultsReproduceTheAmateurValReference) {
 }
 
 TEST(UntouchedInput, RootCentredWithTheRootIsTheReferenceRootRelativeValue) {
-  UntouchedInputOptions options = without_fid_g();
+  EvalOptions options = without_fid_g();
   options.pose_include_root = true;
-  const UntouchedInputMetrics m = evaluate_untouched_input(amateur_val(), options);
+  const SetMetrics m = evaluate_set(amateur_val(), options);
   const auto& spread = reference()["overall"]["pose_error_rootrel_21"];
   expect_relative(m.pose_error, spread["mean"], kPoseErrorRelative, "mean");
   expect_relative(m.pose_error_spread.min, spread["min"], kPoseErrorRelative, "min");
@@ -85,10 +85,10 @@ TEST(UntouchedInput, RootCentredWithTheRootIsTheReferenceRootRelativeValue) {
 }
 
 TEST(UntouchedInput, GlobalPoseErrorIsTheReferenceValuePerDanceAndPooled) {
-  UntouchedInputOptions options = without_fid_g();
+  EvalOptions options = without_fid_g();
   options.pose_space = PoseSpace::Global;
   options.pose_include_root = true;
-  const UntouchedInputMetrics m = evaluate_untouched_input(amateur_val(), options);
+  const SetMetrics m = evaluate_set(amateur_val(), options);
   const auto& items = reference()["items"];
   for (std::size_t i = 0; i < m.dances.size(); ++i)
     expect_relative(m.dances[i].pose_error, items[i]["pose_error"], kPoseErrorRelative, m.dances[i].name);
@@ -96,7 +96,7 @@ TEST(UntouchedInput, GlobalPoseErrorIsTheReferenceValuePerDanceAndPooled) {
   EXPECT_NEAR(m.pose_error, 3.417, 0.0005);
 
   options.pooling = Pooling::Frames;
-  const UntouchedInputMetrics pooled = evaluate_untouched_input(amateur_val(), options);
+  const SetMetrics pooled = evaluate_set(amateur_val(), options);
   expect_relative(pooled.pose_error, reference()["overall"]["pose_error_framepooled"], kPoseErrorRelative,
                   "pooled PoseError");
   expect_relative(pooled.time_error, reference()["overall"]["time_error_framepooled"], kTimeErrorRelative,
@@ -104,9 +104,9 @@ TEST(UntouchedInput, GlobalPoseErrorIsTheReferenceValuePerDanceAndPooled) {
 }
 
 TEST(UntouchedInput, UnionNormalisedFidKIsTheReferenceValue) {
-  UntouchedInputOptions options = without_fid_g();
+  EvalOptions options = without_fid_g();
   options.fid_normalisation = FeatureNormalisation::Union;
-  const UntouchedInputMetrics m = evaluate_untouched_input(amateur_val(), options);
+  const SetMetrics m = evaluate_set(amateur_val(), options);
   expect_relative(m.fid_k, reference()["fid_k"]["amateur80_vs_proval20"]["21joints"]["union_norm"], kFidRelative,
                   "FID_k");
   EXPECT_NEAR(m.fid_k, 7.56, 0.005);
@@ -117,11 +117,11 @@ TEST(UntouchedInput, FidKOfEachCopyAgainstTheTwentyProfessionalsIsTheReference) 
   // hardest case for the matrix square root.
   for (int k = 1; k <= 4; ++k) {
     const auto& expected = reference()["fid_k"]["per_copy_k_amateur20_vs_proval20"][std::to_string(k)]["21joints"];
-    UntouchedInputOptions options = without_fid_g();
-    expect_relative(evaluate_untouched_input(copy_k(k), options).fid_k, expected["gt_norm"], kFidRelative,
+    EvalOptions options = without_fid_g();
+    expect_relative(evaluate_set(copy_k(k), options).fid_k, expected["gt_norm"], kFidRelative,
                     "copy " + std::to_string(k));
     options.fid_normalisation = FeatureNormalisation::Union;
-    expect_relative(evaluate_untouched_input(copy_k(k), options).fid_k, expected["union_norm"], kFidRelative,
+    expect_relative(evaluate_set(copy_k(k), options).fid_k, expected["union_norm"], kFidRelative,
                     "copy " + std::to_string(k));
   }
 }
@@ -130,13 +130,13 @@ TEST(UntouchedInput, FidGFlagsRelationsThatNoProfessionalShows) {
   // Four relations (lying down, both hands near the floor, feature 28's plane) never hold in the
   // 20 professional dances but do in some amateur frames: with reference normalisation they
   // make FID_g meaningless, and the metrics say so; union normalisation is well defined.
-  const UntouchedInputMetrics m = evaluate_untouched_input(amateur_val());
+  const SetMetrics m = evaluate_set(amateur_val());
   EXPECT_EQ(m.fid_g_unscalable, (std::vector<int>{27, 28, 29, 30}));
   EXPECT_GT(m.fid_g, 1e10);
   EXPECT_NEAR(m.smpl_metres_per_unit, 0.81291 / 13.7347, 1e-5);
-  UntouchedInputOptions options;
+  EvalOptions options;
   options.fid_normalisation = FeatureNormalisation::Union;
-  const UntouchedInputMetrics u = evaluate_untouched_input(amateur_val(), options);
+  const SetMetrics u = evaluate_set(amateur_val(), options);
   EXPECT_TRUE(u.fid_g_unscalable.empty());
   EXPECT_GT(u.fid_g, 0.0);
   EXPECT_LT(u.fid_g, 100.0);
@@ -152,9 +152,9 @@ TEST(UntouchedInput, ProfessionalsAlignBetterWithTheBeatsThanTheirAmateurCopies)
   set_options.music_beats = true;
   const DanceSet set = load_dance_set(manifest, set_options);
   for (const auto variant : {BeatAlignVariant::Bailando, BeatAlignVariant::Aist}) {
-    UntouchedInputOptions options = without_fid_g();
+    EvalOptions options = without_fid_g();
     options.beat_align = variant;
-    const UntouchedInputMetrics m = evaluate_untouched_input(set, options);
+    const SetMetrics m = evaluate_set(set, options);
     EXPECT_GT(m.professional_beat_align, m.beat_align + 0.03);
     EXPECT_GT(m.beat_align, 0.1);
     EXPECT_LT(m.professional_beat_align, 0.3);
@@ -165,13 +165,13 @@ TEST(UntouchedInput, ProfessionalsAlignBetterWithTheBeatsThanTheirAmateurCopies)
   }
   DanceSet without_beats = set;
   without_beats.has_music_beats = false;
-  EXPECT_TRUE(std::isnan(evaluate_untouched_input(without_beats, without_fid_g()).beat_align));
+  EXPECT_TRUE(std::isnan(evaluate_set(without_beats, without_fid_g()).beat_align));
 }
 
 TEST(UntouchedInput, LeavesFidUndefinedWithFewerThanTwoDancesOnASide) {
   DanceSet set = amateur_val();
   set.amateurs.resize(1);
-  const UntouchedInputMetrics metrics = evaluate_untouched_input(set, without_fid_g());
+  const SetMetrics metrics = evaluate_set(set, without_fid_g());
   EXPECT_TRUE(std::isnan(metrics.fid_k));
   EXPECT_EQ(metrics.dances.size(), 1u);
   EXPECT_DOUBLE_EQ(metrics.time_error, metrics.dances.front().time_error);
@@ -181,7 +181,7 @@ TEST(UntouchedInput, LeavesFidUndefinedWithFewerThanTwoDancesOnASide) {
 TEST(UntouchedInput, RejectsASetWithoutAmateurDances) {
   DanceSet set = amateur_val();
   set.amateurs.clear();
-  EXPECT_THROW(evaluate_untouched_input(set, without_fid_g()), Error);
+  EXPECT_THROW(evaluate_set(set, without_fid_g()), Error);
 }
 
 }  // namespace

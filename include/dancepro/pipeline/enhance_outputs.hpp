@@ -1,0 +1,29 @@
+// The files `enhance` writes for one dance, each atomically (complete or absent): the BVH, and on
+// request the alignment (`--alignment-out`: float64 [frames], per output frame the fractional
+// input frame it shows — the form eval's TimeError compares with gt_index), the report and the
+// affinity plot.
+#pragma once
+
+#include <filesystem>
+
+#include "dancepro/pipeline/enhance.hpp"
+#include "dancepro/pipeline/enhance_report.hpp"
+
+namespace dancepro::pipeline {
+
+struct OutputPaths {
+  std::filesystem::path bvh;
+  std::filesystem::path alignment;  // empty: none
+  std::filesystem::path report;     // empty: none
+  std::filesystem::path plot;       // empty: none; .svg or .png
+  int decimals = 6;                 // of the BVH's MOTION values
+};
+
+// Throws dancepro::Error for an output that is one of the inputs (never overwritten) or a plot
+// that is neither .svg nor .png, before anything is written.
+void check_outputs(const OutputPaths& paths, const std::filesystem::path& dance, const std::filesystem::path& song);
+
+void write_outputs(const OutputPaths& paths, const ReportContext& context, const EnhanceResult& result,
+                   const Models& models);
+
+}  // namespace dancepro::pipeline

@@ -1,0 +1,44 @@
+#include "dancepro/data/network_inputs.hpp"
+
+#include <Eigen/Core>
+
+#include "dancepro/io/error.hpp"
+#include "dancepro/motion/bone_directions.hpp"
+#include "dancepro/motion/motion_features.hpp"
+
+namespace dancepro::data {
+
+DanceArrays dance_arrays(const motion::Motion& motion, const motion::CanonicalJoints& canonical) {
+  DanceArrays d;
+  d.frames = motion.frames;
+  d.directions.reserve(static_cast<std::size_t>(motion.frames) * kDirectionChannels);
+  for (const auto& v : motion::bone_directions(motion, canonical))
+    d.directions.insert(d.directions.end(), {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())});
+  d.root_positions.reserve(static_cast<std::size_t>(motion.frames) * 3);
+  for (const auto& r : motion.root_positions)
+    d.root_positions.insert(d.root_positions.end(), {static_cast<float>(r.x()), static_cast<float>(r.y()), static_cast<float>(r.z())});
+  const motion::BoneLengths lengths = motion::canonical_bone_lengths(motion.skeleton, canonical);
+  for (int b = 0; b < kBoneCount; ++b) d.bone_lengths[b] = static_cast<float>(lengths[b + 1]);
+  return d;
+}
+
+std::vector<float> motion_features(std::span<const float> directions, std::span<const float> root_positions,
+                                   const std::array<float, kBoneCount>& lengths) {
+  const std::size_t frames = root_positions.size() / 3;
+  if (root_positions.size() != 3 * frames || directions.size() != frames * kDirectionChannels)
+    throw Error("motion features: " + std::to_string(directions.size()) + " direction values and " +
+                std::to_string(root_positions.size()) + " root values are not the same whole frames");
+  std::vector<Eigen::Vector3d> d(frames * kBoneCount);
+  for (std::size_t i = 0; i < d.size(); ++i) d[i] = Eigen::Vector3f(&directions[3 * i]).cast<double>();
+  motion::BoneLengths bone_lengths{};
+  for (int b = 0; b < kBoneCount; ++b) bone_lengths[b + 1] = lengths[b];
+  std::vector<Eigen::Vector3d> positions = motion::positions_from_directions(d, bone_lengths);
+  for (std::size_t t = 0; t < frames; ++t) {
+    const Eigen::Vector3d root = Eigen::Vector3f(&root_positions[3 * t]).cast<double>();
+    for (int j = 0; j < motion::kCanonicalJointCount; ++j) positions[t * motion::kCanonicalJointCount + j] += root;
+  }
+  const std::vector<double> features = motion::motion_features(positions);
+  return {features.begin(), features.end()};
+}
+
+}  // namespace dancepro::data

@@ -1,0 +1,42 @@
+#include "dancepro/pipeline/enhance_outputs.hpp"
+
+#include <system_error>
+
+#include "dancepro/io/atomic_file.hpp"
+#include "dancepro/io/error.hpp"
+#include "dancepro/io/npy.hpp"
+#include "dancepro/pipeline/affinity_plot.hpp"
+
+namespace dancepro::pipeline {
+namespace {
+
+bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::error_code ec;
+  if (std::filesystem::equivalent(a, b, ec)) return true;
+  return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
+}
+
+}  // namespace
+
+void check_outputs(const OutputPaths& paths, const std::filesystem::path& dance, const std::filesystem::path& song) {
+  for (const auto* out : {&paths.bvh, &paths.alignment, &paths.report, &paths.plot}) {
+    if (out->empty()) continue;
+    for (const auto* in : {&dance, &song})
+      if (same_file(*out, *in)) throw Error(out->string(), "is an input of this run; an output never overwrites an input");
+  }
+  if (!paths.plot.empty() && plot_format_of(paths.plot).empty())
+    throw Error(paths.plot.string(), "a plot is .svg or .png");
+}
+
+void write_outputs(const OutputPaths& paths, const ReportContext& context, const EnhanceResult& result,
+                   const Models& models) {
+  motion::write_bvh(paths.bvh, result.bvh, {.decimals = paths.decimals});
+  if (!paths.alignment.empty()) {
+    const std::int64_t shape[] = {static_cast<std::int64_t>(result.alignment.size())};
+    io::write_npy<double>(paths.alignment, result.alignment, shape);
+  }
+  if (!paths.report.empty()) io::write_file_atomically(paths.report, enhance_report_json(context, result, models));
+  if (!paths.plot.empty()) write_affinity_plot(paths.plot, result);
+}
+
+}  // namespace dancepro::pipeline

@@ -1,0 +1,192 @@
+// The canonical rig on dancers' files as they come (tests/support/dancer_files.hpp): roles found,
+// End Site tips, synthesised tips and spines, up axes, units, and the way back to the file.
+#include "dancepro/motion/canonical_rig.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dancepro/io/error.hpp"
+#include "dancepro/motion/bone_directions.hpp"
+#include "dancepro/motion/forward_kinematics.hpp"
+#include "dancepro/motion/joint_map.hpp"
+#include "dancepro/motion/rotations_from_directions.hpp"
+#include "support/dancer_files.hpp"
+
+namespace dancepro::motion {
+namespace {
+
+BvhFile aistpp() {
+  static const BvhFile file = read_bvh(test::val_dance(0).bvh);
+  return file;
+}
+
+CanonicalRig rig_of(const BvhFile& bvh, const RigOptions& options = {}) {
+  CanonicalRig rig = make_rig(skeleton_from_bvh(bvh), options, "dance.bvh");
+  frame_rig(rig, motion_from_bvh(bvh), options, "dance.bvh");
+  return rig;
+}
+
+RoleSource source_of(const CanonicalRig& rig, std::string_view role) {
+  return rig.sources[static_cast<std::size_t>(canonical_role_index(role))];
+}
+
+// Largest distance between two position arrays of the same shape.
+double largest_difference(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) worst = std::max(worst, (a[i] - b[i]).norm());
+  return worst;
+}
+
+// Positions of the file joints of a rig motion (the added joints dropped).
+std::vector<Eigen::Vector3d> file_positions(const CanonicalRig& rig, const Motion& rig_motion) {
+  return global_positions(from_rig_motion(rig, rig_motion));
+}
+
+TEST(CanonicalRig, AnAistppFileNeedsNothingAdded) {
+  const CanonicalRig rig = rig_of(aistpp());
+  EXPECT_EQ(rig.map_name, "aistpp");
+  EXPECT_EQ(rig.skeleton.joint_count(), 27);
+  EXPECT_EQ(rig.canonical, kAistppCanonicalJoints);
+  for (const RoleSource s : rig.sources) EXPECT_EQ(s, RoleSource::Joint);
+  EXPECT_TRUE(rig.pass_through.empty());
+  EXPECT_EQ(rig.up_axis, "y");
+  EXPECT_TRUE(rig.up_detected);
+  EXPECT_NEAR(rig.scale, 1, 1e-3);  // its leg is the AIST++ leg the scale is measured against
+}
+
+TEST(CanonicalRig, TipsThatAreEndSitesBecomeJointsThere) {
+  const BvhFile file = test::collar19(aistpp());
+  ASSERT_EQ(file.joint_count(), 19);
+  const CanonicalRig rig = rig_of(file);
+  EXPECT_EQ(rig.map_name, "collar19");
+  for (const char* tip : {"left_toe", "right_toe", "left_hand_index", "right_hand_index"})
+    EXPECT_EQ(source_of(rig, tip), RoleSource::EndSite) << tip;
+  EXPECT_EQ(source_of(rig, "head"), RoleSource::Joint);
+  // The End Site joint sits at the End Site: the AIST++ toe is 2.023 from the ankle.
+  const BoneLengths lengths = canonical_bone_lengths(rig.skeleton, rig.canonical);
+  EXPECT_NEAR(lengths[4], 2.0230, 1e-4);
+  EXPECT_NEAR(lengths[16], 0.75, 1e-9);
+  EXPECT_EQ(rig.skeleton.joint_count(), 23);
+  const auto notes = rig.assumptions();
+  EXPECT_NE(std::find(notes.begin(), notes.end(), "left_toe: the End Site of LeftAnkle"), notes.end());
+}
+
+TEST(CanonicalRig, MissingTipsAreSynthesisedInProportionToTheSkeleton) {
+  const CanonicalRig rig = rig_of(test::h36m17(aistpp()));
+  EXPECT_EQ(rig.map_name, "h36m");
+  for (const char* tip : {"left_toe", "right_toe", "left_hand_index", "right_hand_index"})
+    EXPECT_EQ(source_of(rig, tip), RoleSource::Synthesised) << tip;
+  // The skeleton is AIST++'s, so the ratio is 1 and the lengths are AIST++'s, to the rounding of
+  // the kept bones' lengths in the DESIGN table (4 decimals).
+  const BoneLengths lengths = canonical_bone_lengths(rig.skeleton, rig.canonical);
+  EXPECT_NEAR(lengths[4], 2.0230, 2e-3);
+  EXPECT_NEAR(lengths[20], 0.75, 1e-3);
+  // The hand tip continues the forearm; the toe points forward (+z here) and down.
+  const std::vector<Eigen::Vector3d> rest = rest_positions(rig.skeleton);
+  const Eigen::Vector3d forearm = (rest[rig.canonical[15]] - rest[rig.canonical[14]]).normalized();
+  EXPECT_NEAR((rest[rig.canonical[16]] - rest[rig.canonical[15]]).normalized().dot(forearm), 1, 1e-12);
+  const Eigen::Vector3d toe = rest[rig.canonical[4]] - rest[rig.canonical[3]];
+  EXPECT_GT(toe.z(), 0.9 * toe.norm());
+  EXPECT_LT(toe.y(), 0);
+}
+
+TEST(CanonicalRig, OneSpineJointPlaysSpine1AndTheLowerSpineIsSynthesised) {
+  const CanonicalRig rig = rig_of(test::one_spine(aistpp()));
+  EXPECT_EQ(source_of(rig, "spine"), RoleSource::Synthesised);
+  EXPECT_EQ(rig.skeleton.names[rig.canonical[10]], "Spine");
+  ASSERT_EQ(rig.pass_through.size(), 1u);
+  EXPECT_EQ(rig.pass_through[0], rig.canonical[9]);
+  // FK of the file's joints is unchanged by the inserted joint.
+  const Motion file_motion = motion_from_bvh(test::one_spine(aistpp()));
+  EXPECT_LT(largest_difference(file_positions(rig, to_rig_motion(rig, file_motion)), global_positions(file_motion)), 1e-9);
+}
+
+TEST(CanonicalRig, DirectionsOfTheFileItselfGiveItsMotionBackThroughASynthesisedMiddle) {
+  const BvhFile file = test::one_spine(aistpp());
+  const CanonicalRig rig = rig_of(file);
+  const Motion rig_motion = to_rig_motion(rig, motion_from_bvh(file));
+  const Motion solved = rotations_from_directions(rig_motion, rig.canonical, bone_directions(rig_motion, rig.canonical),
+                                                  rig.pass_through);
+  // A rigid motion's own directions are consistent: every joint lands where it was (float64
+  // round-off over a chain of a dozen rotations, × positions of ~20 units).
+  EXPECT_LT(largest_difference(file_positions(rig, solved), file_positions(rig, rig_motion)), 1e-9);
+}
+
+TEST(CanonicalRig, AZUpFileIsTurnedYUpAndBack) {
+  const BvhFile file = test::z_up(aistpp());
+  const CanonicalRig rig = rig_of(file);
+  EXPECT_EQ(rig.up_axis, "z");
+  // The rig motion of the Z-up file is the y-up original (the same figure turned back).
+  const Motion original = motion_from_bvh(aistpp());
+  const Motion turned = to_rig_motion(rig, motion_from_bvh(file));
+  EXPECT_LT(largest_difference(global_positions(turned), global_positions(original)), 1e-9);
+  const Motion back = from_rig_motion(rig, turned);
+  EXPECT_LT(largest_difference(global_positions(back), global_positions(motion_from_bvh(file))), 1e-9);
+}
+
+TEST(CanonicalRig, TheUpAxisCanBeGiven) {
+  RigOptions options;
+  options.up = "z";
+  const CanonicalRig rig = rig_of(test::z_up(aistpp()), options);
+  EXPECT_EQ(rig.up_axis, "z");
+  EXPECT_FALSE(rig.up_detected);
+  options.up = "w";
+  EXPECT_THROW(rig_of(aistpp(), options), Error);
+}
+
+TEST(CanonicalRig, UnitsAreDetectedFromTheLegLength) {
+  // AIST++'s leg (13.73 units) is 0.82 m: a file in metres, centimetres and inches.
+  const double metres = 0.82 / kAistppLegLength;
+  EXPECT_EQ(rig_of(test::scaled(aistpp(), metres)).units, "m");
+  EXPECT_EQ(rig_of(test::scaled(aistpp(), 100 * metres)).units, "cm");
+  EXPECT_EQ(rig_of(test::scaled(aistpp(), metres / 0.0254)).units, "in");
+  const CanonicalRig aist = rig_of(aistpp());
+  EXPECT_EQ(aist.units, "");  // about 6 cm per unit: no unit is near
+  EXPECT_NEAR(aist.metres_per_unit, 0.0597, 1e-3);
+  // The scale follows the skeleton, whatever its units.
+  EXPECT_NEAR(rig_of(test::scaled(aistpp(), 100 * metres)).scale, 100 * metres, 1e-3);
+  RigOptions given;
+  given.units = "mm";
+  EXPECT_EQ(rig_of(aistpp(), given).metres_per_unit, 0.001);
+}
+
+TEST(CanonicalRig, NamesAndNamespacesOfOtherPresetsAreFound) {
+  EXPECT_EQ(rig_of(test::smpl_named(aistpp())).map_name, "smpl24");
+  EXPECT_EQ(rig_of(test::mixamo_named(aistpp())).map_name, "mixamo");
+}
+
+TEST(CanonicalRig, ASkeletonWithoutHandsNamesTheMissingRolesAndTheWayToAMap) {
+  const BvhFile handless = test::keep_joints(aistpp(), {"Hips", "LeftUpLeg", "LeftLeg", "LeftFoot", "RightUpLeg",
+                                                         "RightLeg", "RightFoot", "Spine", "Spine1", "Neck1", "Head",
+                                                         "LeftArm", "RightArm"});
+  RigOptions options;
+  options.skeleton = "aistpp";
+  try {
+    make_rig(skeleton_from_bvh(handless), options, "handless.bvh");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), "handless.bvh");
+    EXPECT_NE(e.message().find("left_fore_arm"), std::string::npos) << e.message();
+    EXPECT_NE(e.message().find("docs/skeletons.md"), std::string::npos) << e.message();
+  }
+}
+
+TEST(CanonicalRig, AMapMayNameAnEndSiteForATipOnly) {
+  EXPECT_NO_THROW(parse_joint_map("joints:\n  hips: H\n  left_toe: [{end_site: A}]\n"
+                                  "  left_up_leg: a\n  left_leg: b\n  left_foot: A\n  right_up_leg: c\n  right_leg: d\n"
+                                  "  right_foot: e\n  right_toe: f\n  spine: g\n  spine1: h\n  neck: i\n  head: j\n"
+                                  "  left_arm: k\n  left_fore_arm: l\n  left_hand: m\n  left_hand_index: n\n  right_arm: o\n"
+                                  "  right_fore_arm: p\n  right_hand: q\n  right_hand_index: r\n"));
+  try {
+    parse_joint_map("joints:\n  hips: {end_site: H}\n", "bad.yaml");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(e.message().find("not a tip"), std::string::npos) << e.message();
+  }
+}
+
+}  // namespace
+}  // namespace dancepro::motion

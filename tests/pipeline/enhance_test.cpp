@@ -1,0 +1,184 @@
+// The pipeline on one validation dance: what each mode keeps and changes, frame rates, the
+// length rule, and the inputs it refuses.
+#include "dancepro/pipeline/enhance.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dancepro/io/error.hpp"
+#include "dancepro/motion/forward_kinematics.hpp"
+#include "dancepro/motion/motion.hpp"
+#include "pipeline_fixtures.hpp"
+
+namespace dancepro::pipeline {
+namespace {
+
+using testing::frame_distance;
+using testing::positions;
+using testing::shipped_enhancer;
+using testing::val_inputs;
+
+EnhanceResult run_mode(const motion::BvhFile& bvh, EnhanceMode mode, const audio::Audio& song = val_inputs().song,
+                  double offset = 0) {
+  EnhanceOptions options;
+  options.mode = mode;
+  options.music_offset_s = offset;
+  return shipped_enhancer().enhance(bvh, "dance.bvh", song, "song.mp3", options);
+}
+
+// The error message of a run that must fail.
+std::string failure(const motion::BvhFile& bvh, const audio::Audio& song, double offset = 0) {
+  try {
+    run_mode(bvh, EnhanceMode::Full, song, offset);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an error";
+  return "";
+}
+
+TEST(Enhance, TheOutputHasTheInputsLayoutLengthAndFrameTime) {
+  const motion::BvhFile& input = val_inputs().bvh;
+  const EnhanceResult result = run_mode(input, EnhanceMode::Full);
+  testing::expect_same_layout(result.bvh, input);
+  EXPECT_EQ(result.bvh.frame_count, input.frame_count);
+  EXPECT_EQ(result.bvh.frame_time, input.frame_time);
+  EXPECT_EQ(result.alignment.size(), static_cast<std::size_t>(input.frame_count));
+  EXPECT_EQ(result.network_frames, input.frame_count);  // 0.016667 s frames are the networks' 60 fps
+  for (const double v : result.bvh.values) ASSERT_TRUE(std::isfinite(v));
+  // The alignment runs forward through the dance, inside it.
+  EXPECT_GE(result.alignment.front(), 0);
+  EXPECT_LE(result.alignment.back(), static_cast<double>(input.frame_count - 1));
+  for (std::size_t i = 1; i < result.alignment.size(); ++i) ASSERT_GE(result.alignment[i], result.alignment[i - 1]);
+  EXPECT_FALSE(result.music_beats.empty());
+  EXPECT_EQ(result.beats.size(), result.music_beats.size());
+}
+
+TEST(Enhance, TheSameInputsGiveTheSameOutput) {
+  const EnhanceResult a = run_mode(val_inputs().bvh, EnhanceMode::Full);
+  const EnhanceResult b = run_mode(val_inputs().bvh, EnhanceMode::Full);
+  EXPECT_EQ(a.bvh.values, b.bvh.values);
+  EXPECT_EQ(a.alignment, b.alignment);
+}
+
+TEST(Enhance, AlignModeShowsTheInputsPosesRetimed) {
+  const motion::BvhFile& input = val_inputs().bvh;
+  const EnhanceResult result = run_mode(input, EnhanceMode::Align);
+  const auto in = positions(input);
+  const auto out = positions(result.bvh);
+  const int joints = input.joint_count();
+  int whole = 0;
+  for (std::size_t i = 0; i < result.alignment.size(); ++i) {
+    const double source = result.alignment[i];
+    if (source != std::floor(source)) continue;
+    ++whole;
+    // Euler angles → quaternions → Euler angles → FK: float64 round-off on ~20-unit positions.
+    ASSERT_LT(frame_distance(out, static_cast<int>(i), in, static_cast<int>(source), joints), 1e-9) << "frame " << i;
+  }
+  EXPECT_GT(whole, input.frame_count / 4);
+  // The timing did change.
+  double shift = 0;
+  for (std::size_t i = 0; i < result.alignment.size(); ++i) shift += std::abs(result.alignment[i] - static_cast<double>(i));
+  EXPECT_GT(shift / static_cast<double>(result.alignment.size()), 1.0);
+}
+
+TEST(Enhance, SpatialModeKeepsTheTimingAndChangesThePoses) {
+  const motion::BvhFile& input = val_inputs().bvh;
+  const EnhanceResult result = run_mode(input, EnhanceMode::Spatial);
+  for (std::size_t i = 0; i < result.alignment.size(); ++i) ASSERT_EQ(result.alignment[i], static_cast<double>(i));
+  EXPECT_FALSE(result.affinity.defined());
+  const auto in = positions(input);
+  const auto out = positions(result.bvh);
+  double moved = 0;
+  for (int t = 0; t < input.frame_count; ++t) moved = std::max(moved, frame_distance(out, t, in, t, input.joint_count()));
+  EXPECT_GT(moved, 0.1);
+  // The root track is the input's.
+  const motion::Motion a = motion::motion_from_bvh(input), b = motion::motion_from_bvh(result.bvh);
+  for (int t = 0; t < a.frames; ++t) ASSERT_LT((a.root_positions[t] - b.root_positions[t]).norm(), 1e-9);
+}
+
+TEST(Enhance, ACaptureAt120FpsIsAlignedAsAt60AndWrittenAt120) {
+  const motion::BvhFile& input = val_inputs().bvh;
+  const motion::BvhFile fast = test::at_rate(input, 120);
+  const EnhanceResult at60 = run_mode(input, EnhanceMode::Align);
+  const EnhanceResult at120 = run_mode(fast, EnhanceMode::Align);
+  EXPECT_EQ(at120.bvh.frame_count, fast.frame_count);
+  EXPECT_EQ(at120.bvh.frame_time, fast.frame_time);
+  EXPECT_EQ(at120.network_frames, input.frame_count);  // every second frame is the 60 fps dance
+  // Even frames are the 60 fps frames: the same path, in 120 fps frames.
+  for (std::size_t k = 0; k < at60.alignment.size(); ++k) ASSERT_DOUBLE_EQ(at120.alignment[2 * k], 2 * at60.alignment[k]);
+}
+
+TEST(Enhance, EveryCommonFrameRateIsWrittenBackAtItsRate) {
+  const motion::BvhFile& input = val_inputs().bvh;
+  for (const double fps : {24.0, 25.0, 30.0, 50.0, 100.0}) {
+    const motion::BvhFile file = test::at_rate(input, fps);
+    const EnhanceResult result = run_mode(file, EnhanceMode::Full);
+    EXPECT_EQ(result.bvh.frame_count, file.frame_count) << fps;
+    EXPECT_EQ(result.bvh.frame_time, file.frame_time) << fps;
+    // The networks saw the dance at 60 fps for the same duration.
+    EXPECT_NEAR(result.network_frames, std::floor((file.frame_count - 1) * 60 / fps) + 1, 1) << fps;
+    for (const double v : result.bvh.values) ASSERT_TRUE(std::isfinite(v)) << fps;
+  }
+}
+
+TEST(Enhance, TheSongIsTakenFromTheOffsetForTheDancesDuration) {
+  const testing::ValInputs& v = val_inputs();
+  const double spare = v.song.duration_seconds() - v.bvh.duration();
+  ASSERT_GT(spare, 1.0);
+  const EnhanceResult shifted = run_mode(v.bvh, EnhanceMode::Align, v.song, 1.0);
+  const EnhanceResult start = run_mode(v.bvh, EnhanceMode::Align, v.song, 0.0);
+  // The beats are the song's, moved by one second (60 frames) of the dance.
+  ASSERT_FALSE(shifted.music_beats.empty());
+  std::size_t moved = 0;
+  for (const int b : shifted.music_beats)
+    moved += std::find(start.music_beats.begin(), start.music_beats.end(), b + 60) != start.music_beats.end();
+  EXPECT_GT(moved, shifted.music_beats.size() * 3 / 4);
+  EXPECT_NE(shifted.alignment, start.alignment);
+}
+
+TEST(Enhance, ASongShorterThanTheDanceFromTheOffsetIsRefused) {
+  const testing::ValInputs& v = val_inputs();
+  audio::Audio short_song = v.song;
+  short_song.samples.resize(static_cast<std::size_t>((v.bvh.duration() - 1) * v.song.sample_rate));
+  EXPECT_NE(failure(v.bvh, short_song).find("shorter than the dance"), std::string::npos);
+  const double spare = v.song.duration_seconds() - v.bvh.duration();
+  EXPECT_NE(failure(v.bvh, v.song, spare + 0.5).find("shorter than the dance"), std::string::npos);
+  EXPECT_NE(failure(v.bvh, v.song, -1).find("--music-offset"), std::string::npos);
+  // Within a frame of the dance's end is enough (the last frame's music is silence-padded).
+  audio::Audio just = v.song;
+  just.samples.resize(static_cast<std::size_t>((v.bvh.duration() - 0.5 * v.bvh.frame_time) * v.song.sample_rate));
+  EXPECT_NO_THROW(run_mode(v.bvh, EnhanceMode::Align, just));
+}
+
+TEST(Enhance, ASilentSongIsRefused) {
+  audio::Audio silence = val_inputs().song;
+  std::fill(silence.samples.begin(), silence.samples.end(), 0.0f);
+  EXPECT_NE(failure(val_inputs().bvh, silence).find("silent"), std::string::npos);
+}
+
+TEST(Enhance, ASkeletonWithoutLegsNamesTheMissingRoles) {
+  const motion::BvhFile legless =
+      test::keep_joints(val_inputs().bvh, {"Hips", "Spine", "Spine1", "Neck1", "Head", "LeftArm", "LeftForeArm", "LeftHand",
+                                           "RightArm", "RightForeArm", "RightHand"});
+  const std::string message = failure(legless, val_inputs().song);
+  EXPECT_NE(message.find("dance.bvh"), std::string::npos) << message;
+  EXPECT_NE(message.find("docs/skeletons.md"), std::string::npos) << message;
+}
+
+TEST(Enhance, AModeWhoseNetworkIsNotLoadedIsAnError) {
+  const Enhancer aligner(load_models(default_model_dir(), true, false, c10::Device(c10::kCPU)), c10::Device(c10::kCPU));
+  EnhanceOptions options;
+  options.mode = EnhanceMode::Full;
+  EXPECT_THROW(aligner.enhance(val_inputs().bvh, "d", val_inputs().song, "s", options), Error);
+  options.mode = EnhanceMode::Align;
+  EXPECT_NO_THROW(aligner.enhance(val_inputs().bvh, "d", val_inputs().song, "s", options));
+}
+
+TEST(Enhance, TheDefaultOutputIsBesideTheInputAndNeverTheInput) {
+  EXPECT_EQ(default_output_path("a/b.bvh"), std::filesystem::path("a/b.enhanced.bvh"));
+}
+
+}  // namespace
+}  // namespace dancepro::pipeline

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The main job on the shipped sample (data/samples): look at the dance, compute its music and
-# motion features, make amateur copies of it with the paper's augmentation, and measure how far
-# they are from the professional original. Outputs go to build/demo/.
+# The main job on the shipped sample (data/samples): enhance the dance with its song, then make
+# amateur copies of it (the paper's augmentation), enhance those, and measure how much closer to
+# the professional original they came. Outputs go to build/demo/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${DANCEPRO_BIN:-build/release/bin}
@@ -10,18 +10,20 @@ dance=data/samples/gHO_sBM_cAll_d20_mHO5_ch02.bvh
 song=data/samples/mHO5.mp3
 mkdir -p "$out"
 
-echo "== inspect: the dance"
-"$bin/inspect" "$dance" --skeleton aistpp
-
-echo "== features: music frames aligned with motion frames (exact preset), beats, bone directions"
-"$bin/features" --music "$song" --preset exact --kind db --out "$out/mHO5.db.npy"
-"$bin/features" --music "$song" --preset exact --kind beats --out "$out/mHO5.beats.npy"
-"$bin/features" --dance "$dance" --kind directions --out "$out/directions.npy"
+echo "== enhance: the dance aligned to its song, its amplitude restored, on its own skeleton"
+"$bin/enhance" --dance "$dance" --music "$song" --out "$out/enhanced.bvh" \
+  --alignment-out "$out/enhanced.alignment.npy" --report "$out/enhanced.report.json" --plot "$out/enhanced.affinity.svg"
 
 echo "== augment: 4 amateur copies with their ground-truth alignment"
 basename "$dance" .bvh > "$out/split.txt"
 "$bin/augment" --split "$out/split.txt" --bvh-dir data/samples --music-dir data/samples \
   --out "$out/amateur" --copies 4 --seed 1
 
-echo "== eval: the untouched amateur copies against the professional dance"
-"$bin/eval" --amateur-dir "$out/amateur" --manifest "$out/amateur/manifest.json"
+echo "== enhance the copies (the models are loaded once)"
+"$bin/enhance" --input "$out/amateur" --music-dir data/samples --out "$out/enhanced-copies" --jobs 2
+
+echo "== eval: the copies untouched and enhanced, against the professional dance"
+"$bin/eval" --amateur-dir "$out/amateur" --manifest "$out/amateur/manifest.json" --pred "$out/enhanced-copies"
+
+echo
+echo "files: $out/enhanced.bvh (open it in Blender), $out/enhanced.report.json, $out/enhanced.affinity.svg"

@@ -1,7 +1,8 @@
 # One GoogleTest executable per module (tests/<module>/ mirrors src/<module>/), registered with
 # ctest. Tests read real data from ../shared (DANCEPRO_SHARED_DIR) and write under the build tree.
 set(DANCEPRO_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared data folder")
-set(DANCEPRO_FULL_DATA_DIR "${CMAKE_BINARY_DIR}/data/aistpp-full" CACHE PATH
+# One export serves every preset: the README exports it to build/data/aistpp-full.
+set(DANCEPRO_FULL_DATA_DIR "${PROJECT_SOURCE_DIR}/build/data/aistpp-full" CACHE PATH
     "The exported full AIST++ set (tests that need it skip when absent)")
 
 function(dancepro_test_suite module)
@@ -41,6 +42,7 @@ add_subdirectory(audio)
 add_subdirectory(augment)
 add_subdirectory(align)
 add_subdirectory(eval)
+add_subdirectory(docs)
 if(DANCEPRO_WITH_TORCH)
   add_subdirectory(nn)
   add_subdirectory(data)

@@ -92,7 +92,8 @@ int enhance_one(const Request& r, const Enhancer& enhancer, const ReportContext&
     throw Error(paths.plot.string(), "--plot shows the alignment, which --mode spatial does not compute");
   EnhanceOptions options = r.options;
   options.keep_affinity = !paths.plot.empty();
-  const EnhanceResult result = enhancer.enhance_files(r.dance, r.music, options);
+  // One dance decodes on this thread alone: the decoder's own notes may be silenced (one `error:`).
+  const EnhanceResult result = enhancer.enhance_files(r.dance, r.music, options, {.quiet = true});
   ReportContext context = base;
   context.dance = r.dance;
   context.song = r.music;

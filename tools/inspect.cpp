@@ -5,8 +5,9 @@
 //   inspect FILE.bvh [--json] [--skeleton PRESET|MAP.yaml|auto] [--rewrite OUT.bvh [--decimals N]]
 //
 // --skeleton shows which joint plays each of the 21 canonical roles under a joint map
-// (joint_map.hpp; presets in configs/skeletons/), and which roles are missing or misplaced;
-// `auto` names the first preset that matches completely.
+// (joint_map.hpp; presets in configs/skeletons/), which tips are End Sites and which roles the
+// rig synthesises (canonical_rig.hpp), the detected up axis and units — or, when the skeleton
+// cannot be mapped, which roles are missing or misplaced; `auto` takes the preset that finds most.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -19,7 +20,9 @@
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/tool.hpp"
 #include "dancepro/motion/bvh.hpp"
+#include "dancepro/motion/canonical_rig.hpp"
 #include "dancepro/motion/joint_map.hpp"
+#include "dancepro/motion/motion.hpp"
 #include "dancepro/motion/skeleton.hpp"
 
 namespace {
@@ -67,46 +70,114 @@ nlohmann::json summary_json(const std::string& path, const BvhFile& bvh) {
           {"duration", bvh.duration()}};
 }
 
-// The map named by --skeleton: a preset, a YAML file, or `auto` (the first complete preset).
-JointMap skeleton_map(const std::string& which, const dancepro::motion::Skeleton& skeleton,
-                      const std::string& path) {
-  if (which != "auto") return dancepro::motion::load_joint_map(which);
-  if (auto detected = dancepro::motion::detect_joint_map(skeleton)) return *detected;
-  throw dancepro::Error(path, "no skeleton preset matches every canonical role (--skeleton auto)");
+// What --skeleton shows: the map, what it finds, and the rig built from it (or why none can be).
+struct SkeletonView {
+  JointMap map;
+  JointMapMatch match;
+  std::optional<dancepro::motion::CanonicalRig> rig;
+  std::string rig_error;
+};
+
+SkeletonView skeleton_view(const std::string& which, const BvhFile& bvh, const std::string& path) {
+  const dancepro::motion::Skeleton skeleton = dancepro::motion::skeleton_from_bvh(bvh);
+  SkeletonView view;
+  if (which == "auto") {
+    auto best = dancepro::motion::best_joint_map(skeleton);
+    if (!best) throw dancepro::Error(path, "no skeleton preset finds the canonical roles of this skeleton (--skeleton auto); "
+                                           "write a joint map (docs/skeletons.md)");
+    view.map = std::move(best->first);
+    view.match = std::move(best->second);
+  } else {
+    view.map = dancepro::motion::load_joint_map(which);
+    view.match = dancepro::motion::match_joint_map(view.map, skeleton);
+  }
+  dancepro::motion::RigOptions options;
+  options.skeleton = which;
+  try {
+    view.rig = dancepro::motion::make_rig(skeleton, options, path);
+    dancepro::motion::frame_rig(*view.rig, dancepro::motion::motion_from_bvh(bvh), options, path);
+  } catch (const dancepro::Error& e) {
+    view.rig.reset();
+    view.rig_error = e.message();
+  }
+  return view;
 }
 
-std::string role_state(const JointMapMatch& match, int role) {
-  for (const int r : match.misplaced)
+// A role's state: found, end site, synthesised (the rig's), or missing, misplaced (the map's).
+std::string role_state(const SkeletonView& view, int role) {
+  if (view.rig) {
+    const auto source = view.rig->sources[static_cast<std::size_t>(role)];
+    return source == dancepro::motion::RoleSource::Joint ? "found" : dancepro::motion::role_source_name(source);
+  }
+  for (const int r : view.match.misplaced)
     if (r == role) return "misplaced";
-  return match.joints[static_cast<std::size_t>(role)] < 0 ? "missing" : "found";
+  return view.match.joints[static_cast<std::size_t>(role)] < 0 && view.match.end_sites[static_cast<std::size_t>(role)] < 0
+             ? "missing"
+             : "found";
 }
 
-nlohmann::json skeleton_json(const JointMap& map, const JointMapMatch& match,
-                             const dancepro::motion::Skeleton& skeleton) {
+// The joint a role is shown with: its joint, or the joint whose End Site or below which it is.
+std::string role_joint(const SkeletonView& view, int role) {
+  const auto r = static_cast<std::size_t>(role);
+  if (view.rig) {
+    const auto& rig = *view.rig;
+    const int joint = rig.canonical[r];
+    if (rig.sources[r] == dancepro::motion::RoleSource::Joint) return rig.skeleton.names[static_cast<std::size_t>(joint)];
+    return rig.skeleton.names[static_cast<std::size_t>(rig.skeleton.parents[static_cast<std::size_t>(joint)])];
+  }
+  return "";
+}
+
+nlohmann::json skeleton_json(const SkeletonView& view, const dancepro::motion::Skeleton& skeleton) {
   nlohmann::json roles = nlohmann::json::array();
   for (int r = 0; r < dancepro::motion::kCanonicalJointCount; ++r) {
-    const int joint = match.joints[static_cast<std::size_t>(r)];
+    const int joint = view.match.joints[static_cast<std::size_t>(r)];
+    std::string name = view.rig ? role_joint(view, r) : joint < 0 ? "" : skeleton.names[static_cast<std::size_t>(joint)];
     roles.push_back({{"role", kCanonicalRoles[static_cast<std::size_t>(r)]},
-                     {"joint", joint < 0 ? nlohmann::json() : nlohmann::json(skeleton.names[static_cast<std::size_t>(joint)])},
-                     {"state", role_state(match, r)}});
+                     {"joint", name.empty() ? nlohmann::json() : nlohmann::json(name)},
+                     {"state", role_state(view, r)}});
   }
-  return {{"map", map.name}, {"map_file", map.source}, {"complete", match.complete()}, {"roles", roles}};
+  nlohmann::json out = {{"map", view.map.name}, {"map_file", view.map.source}, {"complete", view.rig.has_value()},
+                        {"roles", roles}};
+  if (view.rig) {
+    out["assumed"] = view.rig->assumptions();
+    out["up_axis"] = view.rig->up_axis;
+    out["units"] = view.rig->units.empty() ? nlohmann::json() : nlohmann::json(view.rig->units);
+    out["metres_per_unit"] = view.rig->metres_per_unit;
+  } else {
+    out["why_not"] = view.rig_error;
+  }
+  return out;
 }
 
-void print_skeleton(const JointMap& map, const JointMapMatch& match,
-                    const dancepro::motion::Skeleton& skeleton) {
-  std::printf("skeleton map %s (%s): %s, %zu of %d roles missing, %zu misplaced\n", map.name.c_str(),
-              map.source.c_str(), match.complete() ? "complete" : "incomplete", match.missing().size(),
-              dancepro::motion::kCanonicalJointCount, match.misplaced.size());
+void print_skeleton(const SkeletonView& view, const dancepro::motion::Skeleton& skeleton) {
+  int end_sites = 0, synthesised = 0;
   for (int r = 0; r < dancepro::motion::kCanonicalJointCount; ++r) {
-    const int joint = match.joints[static_cast<std::size_t>(r)];
+    end_sites += role_state(view, r) == "end site";
+    synthesised += role_state(view, r) == "synthesised";
+  }
+  std::printf("skeleton map %s (%s): %s, %zu of %d roles missing, %zu misplaced, %d from End Sites, %d synthesised\n",
+              view.map.name.c_str(), view.map.source.c_str(), view.rig ? "complete" : "incomplete",
+              view.rig ? 0 : view.match.missing().size(), dancepro::motion::kCanonicalJointCount,
+              view.rig ? 0 : view.match.misplaced.size(), end_sites, synthesised);
+  for (int r = 0; r < dancepro::motion::kCanonicalJointCount; ++r) {
     const std::string role(kCanonicalRoles[static_cast<std::size_t>(r)]);
-    const std::string state = role_state(match, r);
-    const char* name = joint < 0 ? "-" : skeleton.names[static_cast<std::size_t>(joint)].c_str();
+    const std::string state = role_state(view, r);
+    const int joint = view.match.joints[static_cast<std::size_t>(r)];
+    const std::string name = view.rig ? role_joint(view, r) : joint < 0 ? "-" : skeleton.names[static_cast<std::size_t>(joint)];
     if (state == "found")
-      std::printf("  %-18s %s\n", role.c_str(), name);
+      std::printf("  %-18s %s\n", role.c_str(), name.c_str());
+    else if (state == "end site")
+      std::printf("  %-18s %s  (its End Site)\n", role.c_str(), name.c_str());
+    else if (state == "synthesised")
+      std::printf("  %-18s %s  (synthesised from it)\n", role.c_str(), name.c_str());
     else
-      std::printf("  %-18s %s  (%s)\n", role.c_str(), name, state.c_str());
+      std::printf("  %-18s %s  (%s)\n", role.c_str(), name.c_str(), state.c_str());
+  }
+  if (view.rig) {
+    for (const std::string& note : view.rig->assumptions()) std::printf("assumed: %s\n", note.c_str());
+  } else {
+    std::printf("not usable: %s\n", view.rig_error.c_str());
   }
 }
 
@@ -165,21 +236,15 @@ int main(int argc, char** argv) {
   return dancepro::io::run_tool(app, argc, argv, [&] {
     const BvhFile bvh = dancepro::motion::read_bvh(input);
     // The map is resolved before anything is printed, so that a bad --skeleton prints only the error.
-    std::optional<dancepro::motion::Skeleton> skeleton;
-    std::optional<JointMap> map;
-    std::optional<JointMapMatch> match;
-    if (!skeleton_arg.empty()) {
-      skeleton = dancepro::motion::skeleton_from_bvh(bvh);
-      map = skeleton_map(skeleton_arg, *skeleton, input);
-      match = dancepro::motion::match_joint_map(*map, *skeleton);
-    }
+    std::optional<SkeletonView> view;
+    if (!skeleton_arg.empty()) view = skeleton_view(skeleton_arg, bvh, input);
     if (json) {
       nlohmann::json summary = summary_json(input, bvh);
-      if (match) summary["skeleton"] = skeleton_json(*map, *match, *skeleton);
+      if (view) summary["skeleton"] = skeleton_json(*view, dancepro::motion::skeleton_from_bvh(bvh));
       std::printf("%s\n", summary.dump(2).c_str());
     } else {
       print_summary(input, bvh);
-      if (match) print_skeleton(*map, *match, *skeleton);
+      if (view) print_skeleton(*view, dancepro::motion::skeleton_from_bvh(bvh));
     }
     if (!rewrite.empty()) dancepro::motion::write_bvh(rewrite, bvh, {.decimals = decimals});
     return 0;

@@ -31,7 +31,9 @@ std::vector<bool> contacts_of(const std::vector<Eigen::Vector3d>& canonical_posi
   for (int t = 0; t < frames; ++t) {
     const int a = std::max(t - 1, 0), b = std::min(t + 1, frames - 1);
     const double moved = (at(b, leg.ankle) - at(a, leg.ankle)).norm() / std::max(b - a, 1);
-    on[t] = moved < speed_per_frame && at(t, leg.ankle).y() - floor < height;
+    // The foot's lowest point: the toe for a flat or tiptoe foot, the ankle on the heel.
+    const double lowest = std::min(at(t, leg.ankle).y(), at(t, leg.toe).y());
+    on[t] = moved < speed_per_frame && lowest - floor < height;
   }
   // Drop spans too short to hold.
   for (int t = 0; t < frames;) {

@@ -250,12 +250,12 @@ EnhanceResult Enhancer::enhance(const motion::BvhFile& dance, const std::string&
 }
 
 EnhanceResult Enhancer::enhance_files(const std::filesystem::path& dance, const std::filesystem::path& song,
-                                      const EnhanceOptions& options) const {
+                                      const EnhanceOptions& options, const audio::DecodeOptions& decoding) const {
   std::vector<StageTime> reading;
   Stopwatch clock(reading);
   const motion::BvhFile bvh = motion::read_bvh(dance);
   clock.lap("read the dance");
-  const audio::Audio audio = audio::decode_audio(song);
+  const audio::Audio audio = audio::decode_audio(song, decoding);
   clock.lap("decode the song");
   EnhanceResult result = enhance(bvh, dance.string(), audio, song.string(), options);
   result.stages.insert(result.stages.begin(), reading.begin(), reading.end());

@@ -24,7 +24,7 @@ add_dependencies(test_motion inspect features)  # the *_tool_test.cpp files run 
 
 # The full-set round trip (1,020 dances, ~5 s on 2 cores) needs build/data/aistpp-full: label
 # `long`, which the ci and release test presets exclude. Run it with
-# `ctest --test-dir build/release -L long`.
+# `ctest --preset long`.
 add_executable(test_motion_long bvh_full_set_round_trip_test.cpp)
 target_link_libraries(test_motion_long PRIVATE dancepro_warnings dancepro_test_support GTest::gtest_main)
 gtest_discover_tests(test_motion_long DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 600

@@ -9,6 +9,7 @@
 
 #include "bvh_comparison.hpp"
 #include "dancepro/motion/bvh.hpp"
+#include "support/dancer_files.hpp"
 #include "support/test_paths.hpp"
 
 namespace dancepro::motion {
@@ -53,7 +54,10 @@ TEST(InspectTool, ShowsWhichJointPlaysEachCanonicalRole) {
   const std::string output = inspect({kDance.string(), "--skeleton", "aistpp"}, &status);
   EXPECT_EQ(status, 0) << output;
   EXPECT_NE(output.find("skeleton map aistpp ("), std::string::npos) << output;
-  EXPECT_NE(output.find("): complete, 0 of 21 roles missing, 0 misplaced\n"), std::string::npos) << output;
+  EXPECT_NE(output.find("): complete, 0 of 21 roles missing, 0 misplaced, 0 from End Sites, 0 synthesised\n"),
+            std::string::npos)
+      << output;
+  EXPECT_NE(output.find("\nassumed: up axis y (detected)\n"), std::string::npos) << output;
   EXPECT_NE(output.find("\n  neck               Neck1\n"), std::string::npos) << output;
 }
 
@@ -67,6 +71,23 @@ TEST(InspectTool, ReportsMissingRoles) {
   EXPECT_EQ(status, 0) << output;
   EXPECT_NE(output.find("incomplete, 19 of 21 roles missing"), std::string::npos) << output;
   EXPECT_NE(output.find("\n  head               -  (missing)\n"), std::string::npos) << output;
+}
+
+TEST(InspectTool, SaysWhichTipsAreEndSitesAndWhichRolesAreSynthesised) {
+  const fs::path dir = test::output_dir("dancers");
+  write_bvh(dir / "collar19.bvh", test::collar19(read_bvh(kDance)));
+  write_bvh(dir / "h36m.bvh", test::h36m17(read_bvh(kDance)));
+  int status = -1;
+  const std::string collar = inspect({(dir / "collar19.bvh").string(), "--skeleton", "auto"}, &status);
+  EXPECT_EQ(status, 0) << collar;
+  EXPECT_NE(collar.find("skeleton map collar19"), std::string::npos) << collar;
+  EXPECT_NE(collar.find("\n  left_toe           LeftAnkle  (its End Site)\n"), std::string::npos) << collar;
+  const auto h36m = nlohmann::json::parse(inspect({(dir / "h36m.bvh").string(), "--json", "--skeleton", "auto"}));
+  EXPECT_EQ(h36m["skeleton"]["map"], "h36m");
+  EXPECT_EQ(h36m["skeleton"]["complete"], true);
+  EXPECT_EQ(h36m["skeleton"]["roles"][4]["state"], "synthesised");
+  EXPECT_EQ(h36m["skeleton"]["roles"][4]["joint"], "LFoot");
+  EXPECT_EQ(h36m["skeleton"]["up_axis"], "y");
 }
 
 TEST(InspectTool, DetectsTheSkeletonPresetInJson) {

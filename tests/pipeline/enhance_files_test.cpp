@@ -133,7 +133,7 @@ TEST_P(DancerFiles, BlenderImportsTheOutputWithItsPose) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Enhance, DancerFiles, ::testing::ValuesIn(dancer_files()),
-                         [](const ::testing::TestParamInfo<DancerFile>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<DancerFile>& file) { return file.param.name; });
 
 }  // namespace
 }  // namespace dancepro::pipeline

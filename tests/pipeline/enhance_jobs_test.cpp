@@ -76,7 +76,10 @@ TEST(EnhanceJobs, ABadDanceIsReportedAndTheOthersAreWritten) {
   const std::vector<EnhanceJob> jobs = jobs_from_folders(in, v.files.song.parent_path());
   ASSERT_EQ(jobs.size(), 3u);
   std::vector<std::string> seen;
-  const std::vector<JobOutcome> outcomes = run_jobs(testing::shipped_enhancer(), jobs, {}, {out, true, "png", 6}, {}, 2,
+  const EnhanceOptions options;
+  const BatchOutputs outputs{out, true, "png", 6};
+  const ReportContext context;
+  const std::vector<JobOutcome> outcomes = run_jobs(testing::shipped_enhancer(), jobs, options, outputs, context, 2,
                                                     [&](const JobOutcome& o) { seen.push_back(o.job.name); });
   EXPECT_EQ(seen.size(), 3u);
   ASSERT_EQ(outcomes.size(), 3u);

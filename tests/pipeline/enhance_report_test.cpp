@@ -12,7 +12,11 @@ namespace {
 TEST(EnhanceReport, JsonHoldsInputsModelsSettingsSkeletonTimingsAndBeats) {
   const testing::ValInputs& v = testing::val_inputs();
   const EnhanceResult result = testing::shipped_enhancer().enhance_files(v.files.bvh, v.files.song, {});
-  ReportContext context{v.files.bvh, v.files.song, "out.bvh", {}, "cpu", 2};
+  ReportContext context;
+  context.dance = v.files.bvh;
+  context.song = v.files.song;
+  context.output = "out.bvh";
+  context.threads = 2;
   const nlohmann::json report = nlohmann::json::parse(enhance_report_json(context, result, testing::shipped_enhancer().models()));
   EXPECT_EQ(report["inputs"]["dance"]["frames"], v.bvh.frame_count);
   EXPECT_EQ(report["inputs"]["song"]["file"], v.files.song.string());
@@ -41,7 +45,11 @@ TEST(EnhanceReport, TheSummaryNamesTheFilesAndWhatWasAssumed) {
   const testing::ValInputs& v = testing::val_inputs();
   const motion::BvhFile h36m = test::h36m17(v.bvh);
   const EnhanceResult result = testing::shipped_enhancer().enhance(h36m, "h36m.bvh", v.song, "song.mp3", {});
-  const std::string summary = enhance_summary({"h36m.bvh", "song.mp3", "out.bvh", {}, "cpu", 1}, result);
+  ReportContext context;
+  context.dance = "h36m.bvh";
+  context.song = "song.mp3";
+  context.output = "out.bvh";
+  const std::string summary = enhance_summary(context, result);
   EXPECT_NE(summary.find("h36m.bvh -> out.bvh"), std::string::npos) << summary;
   EXPECT_NE(summary.find("assumed left_toe: synthesised below LFoot"), std::string::npos) << summary;
   EXPECT_NE(summary.find("on the beats"), std::string::npos) << summary;

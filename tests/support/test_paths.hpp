@@ -31,5 +31,5 @@ int run_command(const std::string& command, std::string* output = nullptr);
   do {                                                                                 \
     if (!::dancepro::test::have_full_data())                                           \
       GTEST_SKIP() << "full AIST++ set absent at " << ::dancepro::test::full_data_dir() \
-                   << " (see README: scripts/get-full-data.sh)";                       \
+                   << " (README, Data: ../shared/data/aistpp/get-full.sh GIT_DIR build/data/aistpp-full)"; \
   } while (0)

@@ -3,8 +3,8 @@
 //
 //  * Contacts, per foot, from the motion itself: frames where the ankle moves slower than the
 //    authors' threshold (squared displacement 0.05 per 60-fps frame, i.e. 13.4 units/s on the
-//    AIST++ skeleton) and is within 0.6 units of the floor (the 5th percentile of the lowest foot
-//    joint per frame), both scaled to the skeleton by `scale` (its leg length over AIST++'s); spans
+//    AIST++ skeleton) and the foot's lowest point (ankle or toe) is within 0.6 units of the floor
+//    (the 5th percentile of the lowest foot joint per frame), both scaled to the skeleton by `scale` (its leg length over AIST++'s); spans
 //    shorter than 3 frames are dropped.
 //  * Each span holds the ankle at its mean position over the span; over the 5 frames before and
 //    after, the target blends back to the motion with the authors' cubic 2t³ − 3t² + 1.

@@ -94,9 +94,11 @@ class Enhancer {
   EnhanceResult enhance(const motion::BvhFile& dance, const std::string& dance_source, const audio::Audio& song,
                         const std::string& song_source, const EnhanceOptions& options) const;
 
-  // The same from files, with their reading and decoding timed as the first stages.
+  // The same from files, with their reading and decoding timed as the first stages. `decoding`:
+  // as for audio::decode_audio (quiet only where one thread decodes: it silences the process's
+  // stderr while it runs).
   EnhanceResult enhance_files(const std::filesystem::path& dance, const std::filesystem::path& song,
-                              const EnhanceOptions& options) const;
+                              const EnhanceOptions& options, const audio::DecodeOptions& decoding = {}) const;
 
  private:
   Models models_;

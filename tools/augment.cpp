@@ -3,8 +3,9 @@
 //           [--config FILE] [--threads N] [key=value ...]
 //   augment --input DIR [--music-dir DIR | --song-map FILE] --out DIR ...
 // Writes <name>_<k>.bvh, <name>_<k>.gt_index.npy and manifest.json into --out; inputs that cannot
-// be used are skipped with their reason (stderr and the manifest). Exit 2 only when nothing
-// could be made.
+// be used are skipped with their reason (stderr and the manifest). Exit status (also in --help):
+// 0 every listed dance gave all its copies; 3 some were skipped, the rest written; 2 bad
+// arguments or input, or nothing could be made (then no manifest.json is written).
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
@@ -18,6 +19,19 @@
 #include "dancepro/io/config.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/tool.hpp"
+#include "dancepro/io/utf8.hpp"
+
+namespace {
+
+// Exit status when some listed dances (or copies) were skipped and the others written: a script
+// that runs `augment && train` must not take a partial set for the whole one.
+constexpr int kExitSomeSkipped = 3;
+// Bounds for the count options: enough for any real run, and printed as plain numbers in the
+// range message (CLI::PositiveNumber printed DBL_MAX, 309 digits).
+constexpr int kMaxCopies = 10'000;
+constexpr int kMaxThreads = 4'096;
+
+}  // namespace
 
 int main(int argc, char** argv) {
   namespace augment = dancepro::augment;
@@ -40,15 +54,19 @@ int main(int argc, char** argv) {
                  "lines '<dance name> <song file>' (relative to --music-dir if given), for "
                  "names that are not AIST++'s");
   app.add_option("--out", job.out_dir, "output folder (created if missing)");
-  app.add_option("--copies", job.copies, "amateur copies per dance")->check(CLI::PositiveNumber);
+  app.add_option("--copies", job.copies, "amateur copies per dance")->check(CLI::Range(1, kMaxCopies));
   app.add_option("--seed", job.seed, "seed: the same seed gives byte-identical output");
-  app.add_option("--threads", job.threads, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  app.add_option("--threads", job.threads, "worker threads (0: all cores)")->check(CLI::Range(0, kMaxThreads));
   app.add_option("--config", config_file, "YAML config (configs/augment.yaml holds the defaults)")
       ->check(CLI::ExistingFile);
   app.add_flag("--dump-config", dump, "print the resolved config (with comments) and exit");
   app.add_flag("--no-progress", [&](std::int64_t) { job.show_progress = false; }, "no progress bar");
   app.add_option("overrides", overrides, "config overrides key=value, e.g. temporal.alpha=0");
   app.set_version_flag("--version", DANCEPRO_VERSION);
+  app.footer("Exit status: 0 every listed dance gave all its copies; " + std::to_string(kExitSomeSkipped) +
+             " some dances or copies were skipped (each named on stderr and in manifest.json), the others "
+             "written; 2 bad arguments or input, or nothing could be made (then no manifest.json is "
+             "written); 1 an internal error.");
 
   return dancepro::io::run_tool(app, argc, argv, [&] {
     dancepro::io::load_config(augment::augment_config_schema(job.config), config_file, overrides);
@@ -65,10 +83,12 @@ int main(int argc, char** argv) {
     const std::size_t listed = job.inputs.dances.size() + job.inputs.skipped.size();
     const augment::AugmentReport report = augment::run_augment_job(job);
     for (const auto& s : report.skipped)
-      std::fprintf(stderr, "skipped %s: %s\n", s.name.c_str(), s.reason.c_str());
+      std::fprintf(stderr, "skipped %s: %s\n", dancepro::io::printable(s.name).c_str(),
+                   dancepro::io::printable(s.reason).c_str());
     std::fprintf(stderr, "augment: %zu amateur dances from %zu listed dances into %s (%zu skipped)\n",
                  report.items.size(), listed, job.out_dir.c_str(), report.skipped.size());
-    if (report.items.empty()) throw dancepro::Error("nothing could be made: every input was skipped");
-    return 0;
+    if (report.items.empty())
+      throw dancepro::Error(job.out_dir.string(), "nothing could be made: every input was skipped (no manifest written)");
+    return report.skipped.empty() ? 0 : kExitSomeSkipped;
   });
 }

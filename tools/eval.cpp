@@ -80,9 +80,21 @@ int main(int argc, char** argv) {
     const AmateurManifest manifest = read_amateur_manifest(manifest_path, amateur_dir);
     const DanceSetOptions set_options{.joint_map = joint_map,
                                       .music_beats = !no_beat_align && dancepro::audio::have_decoder()};
-    const UntouchedInputMetrics metrics = evaluate_untouched_input(load_dance_set(manifest, set_options), options);
-    if (!json_path.empty())
-      dancepro::io::write_file_atomically(json_path, format_untouched_input_json(manifest, metrics, options));
+    // Errors about one dance name its file; one about the set as a whole names the manifest.
+    const auto about_the_manifest = [&](auto&& compute) {
+      try {
+        return compute();
+      } catch (const dancepro::Error& e) {
+        if (!e.file().empty()) throw;
+        throw dancepro::Error(manifest_path, e.message());
+      }
+    };
+    const UntouchedInputMetrics metrics =
+        about_the_manifest([&] { return evaluate_untouched_input(load_dance_set(manifest, set_options), options); });
+    if (!json_path.empty()) {
+      const std::string report = about_the_manifest([&] { return format_untouched_input_json(manifest, metrics, options); });
+      dancepro::io::write_file_atomically(json_path, report);
+    }
     std::fputs(format_untouched_input_table(manifest, metrics, options, per_dance).c_str(), stdout);
     return 0;
   });

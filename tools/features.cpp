@@ -14,7 +14,11 @@
 // writes nothing.
 #include <CLI/CLI.hpp>
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,6 +30,7 @@
 #include "dancepro/io/npy.hpp"
 #include "dancepro/io/tool.hpp"
 #include "dancepro/motion/bone_directions.hpp"
+#include "dancepro/motion/bvh.hpp"
 #include "dancepro/motion/joint_map.hpp"
 #include "dancepro/motion/motion_features.hpp"
 
@@ -38,23 +43,33 @@ struct MusicRequest {
   std::string preset = "exact";
   std::vector<std::string> overrides;
   std::string kind = "mel";
-  double fps = 0;            // 0: the preset's
-  std::int64_t frames = 0;   // for kind "clip"
+  std::optional<double> fps;            // none: the preset's
+  std::optional<std::int64_t> frames;   // for kind "clip"
   std::string out;
 };
 
-void write_frames_by_bands(const std::string& out, const audio::Spectrogram& s) {
+// Features go out as float32: a value that overflowed upstream, or that only a double holds
+// (a BVH value of 1e308), is refused with the input named rather than written as inf or NaN.
+void require_finite(std::span<const float> values, const std::string& input, const std::string& kind) {
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      throw Error(input, kind + " value " + std::to_string(i) + " is " + std::to_string(values[i]) +
+                             ": the input's numbers are too large for float32 features");
+}
+
+void write_frames_by_bands(const MusicRequest& r, const audio::Spectrogram& s) {
+  require_finite(std::span<const float>(s.data(), static_cast<std::size_t>(s.size())), r.song, r.kind);
   // Column-major bands × frames is C-order frames × bands.
   const std::int64_t shape[] = {s.cols(), s.rows()};
-  io::write_npy(out, io::DType::Float32, shape, s.data());
+  io::write_npy(r.out, io::DType::Float32, shape, s.data());
 }
 
 // Computes the requested kind from the decoded song and writes it.
 void compute_and_write(const audio::Audio& song, const audio::FeaturePreset& preset,
                        const MusicRequest& r) {
   if (r.kind == "clip") {
-    const audio::Spectrogram clip = audio::music_features_for_dance(song, preset, r.frames);
-    write_frames_by_bands(r.out, clip);
+    const audio::Spectrogram clip = audio::music_features_for_dance(song, preset, *r.frames);
+    write_frames_by_bands(r, clip);
     std::printf("%s: %lld frames x %lld bands (%s, clip) -> %s\n", r.song.c_str(),
                 static_cast<long long>(clip.cols()), static_cast<long long>(clip.rows()),
                 preset.name.c_str(), r.out.c_str());
@@ -65,7 +80,7 @@ void compute_and_write(const audio::Audio& song, const audio::FeaturePreset& pre
     audio::Spectrogram out = mel;
     if (r.kind != "mel") out = audio::preset_db(mel, preset);
     if (r.kind == "norm") out = audio::normalize_clip(out);
-    write_frames_by_bands(r.out, out);
+    write_frames_by_bands(r, out);
     std::printf("%s: %lld frames x %lld bands (%s, %s) -> %s\n", r.song.c_str(),
                 static_cast<long long>(out.cols()), static_cast<long long>(out.rows()),
                 preset.name.c_str(), r.kind.c_str(), r.out.c_str());
@@ -73,6 +88,7 @@ void compute_and_write(const audio::Audio& song, const audio::FeaturePreset& pre
   }
   const std::vector<float> onset = audio::preset_onset(audio::preset_db(mel, preset), preset);
   if (r.kind == "onset") {
+    require_finite(onset, r.song, r.kind);
     const std::int64_t shape[] = {static_cast<std::int64_t>(onset.size())};
     io::write_npy<float>(r.out, onset, shape);
     std::printf("%s: onset strength of %zu frames (%s) -> %s\n", r.song.c_str(), onset.size(),
@@ -86,12 +102,29 @@ void compute_and_write(const audio::Audio& song, const audio::FeaturePreset& pre
               beats.tempo_bpm, preset.name.c_str(), r.out.c_str());
 }
 
+// The shortest text that reads back to `value` (std::to_string would print 1e-7 as 0.000000).
+std::string exact_text(double value) {
+  char text[32];
+  return {text, std::to_chars(text, text + sizeof text, value).ptr};
+}
+
 int write_music_features(const MusicRequest& r) {
   std::vector<std::string> overrides = r.overrides;
-  if (r.fps > 0) overrides.push_back("fps=" + std::to_string(r.fps));
+  if (r.fps) {
+    // Checked here, not left to the default: --fps 0 once meant "the preset's".
+    if (!std::isfinite(*r.fps) || *r.fps <= 0)
+      throw Error("--fps " + exact_text(*r.fps) + ": must be a positive number of frames per second");
+    overrides.push_back("fps=" + exact_text(*r.fps));
+  }
   const audio::FeaturePreset preset = audio::load_feature_preset(r.preset, overrides);
-  if (r.kind == "clip" && r.frames < 1)
-    throw Error("--kind clip needs --frames F (the dance's frame count)");
+  if (r.kind == "clip") {
+    if (!r.frames) throw Error("--kind clip needs --frames F (the dance's frame count)");
+    // The clip holds F frames of every band, sized from this number before anything is read: a
+    // dance longer than the BVH reader takes cannot exist, so that is the limit.
+    if (*r.frames < 1 || *r.frames > motion::kMaxBvhFrames)
+      throw Error("--frames " + std::to_string(*r.frames) + ": a dance has 1 to " +
+                  std::to_string(motion::kMaxBvhFrames) + " frames (the BVH reader's limit)");
+  }
   const audio::Audio song = audio::decode_audio(r.song, {.quiet = true});
   try {
     compute_and_write(song, preset, r);
@@ -115,14 +148,15 @@ motion::JointMap joint_map_for(const motion::Skeleton& skeleton, const DanceRequ
   throw Error(r.bvh, "no skeleton preset matches this hierarchy: give --skeleton MAP.yaml");
 }
 
-void write_frames_by_channels(const std::string& out, std::span<const double> values,
+void write_frames_by_channels(const DanceRequest& r, std::span<const double> values,
                               std::int64_t channels) {
   const std::vector<float> narrowed(values.begin(), values.end());
+  require_finite(narrowed, r.bvh, r.kind);
   const std::int64_t shape[] = {static_cast<std::int64_t>(values.size()) / channels, channels};
-  io::write_npy<float>(out, narrowed, shape);
+  io::write_npy<float>(r.out, narrowed, shape);
 }
 
-int write_dance_features(const DanceRequest& r) {
+void compute_and_write(const DanceRequest& r) {
   const motion::Motion dance = motion::motion_from_bvh(motion::read_bvh(r.bvh));
   const motion::CanonicalJoints canonical =
       motion::resolve_canonical_joints(joint_map_for(dance.skeleton, r), dance.skeleton, r.bvh);
@@ -133,10 +167,9 @@ int write_dance_features(const DanceRequest& r) {
     const auto lengths = motion::canonical_bone_lengths(dance.skeleton, canonical);
     const auto directions = motion::bone_directions(positions, lengths);
     const std::span<const double> flat(directions.front().data(), 3 * directions.size());
-    write_frames_by_channels(r.out, flat, motion::kBoneDirectionChannels);
+    write_frames_by_channels(r, flat, motion::kBoneDirectionChannels);
   } else if (r.kind == "motion") {
-    write_frames_by_channels(r.out, motion::motion_features(positions),
-                             motion::kMotionFeatureChannels);
+    write_frames_by_channels(r, motion::motion_features(positions), motion::kMotionFeatureChannels);
   } else {
     std::vector<int> joints(motion::kCanonicalJointCount);
     for (int j = 0; j < motion::kCanonicalJointCount; ++j) joints[j] = j;
@@ -145,11 +178,21 @@ int write_dance_features(const DanceRequest& r) {
     const Eigen::VectorXd features =
         eval::kinetic_features(positions, motion::kCanonicalJointCount, joints, options);
     const std::vector<float> narrowed(features.data(), features.data() + features.size());
+    require_finite(narrowed, r.bvh, r.kind);
     const std::int64_t shape[] = {features.size()};
     io::write_npy<float>(r.out, narrowed, shape);
   }
   std::printf("%s: %s of %lld frames -> %s\n", r.bvh.c_str(), r.kind.c_str(), frames,
               r.out.c_str());
+}
+
+int write_dance_features(const DanceRequest& r) {
+  try {
+    compute_and_write(r);
+  } catch (const Error& e) {
+    if (!e.file().empty()) throw;
+    throw Error(r.bvh, e.message());  // a problem with the dance's contents (e.g. too short)
+  }
   return 0;
 }
 

@@ -14,10 +14,12 @@
 #include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/tool.hpp"
+#include "dancepro/io/utf8.hpp"
 #include "dancepro/motion/bvh.hpp"
 #include "dancepro/motion/joint_map.hpp"
 #include "dancepro/motion/skeleton.hpp"
@@ -47,18 +49,22 @@ int end_site_count(const BvhFile& bvh) {
 
 nlohmann::json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
+// JSON holds only UTF-8, and a BVH's joint names and a path are bytes (Latin-1 exporters):
+// bytes that are not UTF-8 are written as \xNN.
+std::string json_text(std::string_view text) { return dancepro::io::escape_invalid_utf8(text); }
+
 nlohmann::json summary_json(const std::string& path, const BvhFile& bvh) {
   nlohmann::json joints = nlohmann::json::array();
   for (const BvhJoint& joint : bvh.joints) {
     nlohmann::json channels = nlohmann::json::array();
     for (const auto c : joint.channels) channels.push_back(dancepro::motion::channel_name(c));
-    joints.push_back({{"name", joint.name},
+    joints.push_back({{"name", json_text(joint.name)},
                       {"parent", joint.parent},
                       {"offset", vector_json(joint.offset)},
                       {"channels", channels},
                       {"end_site", joint.end_site ? vector_json(*joint.end_site) : nlohmann::json()}});
   }
-  return {{"file", path},
+  return {{"file", json_text(path)},
           {"joints", joints},
           {"channels", bvh.channel_count()},
           {"frames", bvh.frame_count},
@@ -87,10 +93,11 @@ nlohmann::json skeleton_json(const JointMap& map, const JointMapMatch& match,
   for (int r = 0; r < dancepro::motion::kCanonicalJointCount; ++r) {
     const int joint = match.joints[static_cast<std::size_t>(r)];
     roles.push_back({{"role", kCanonicalRoles[static_cast<std::size_t>(r)]},
-                     {"joint", joint < 0 ? nlohmann::json() : nlohmann::json(skeleton.names[static_cast<std::size_t>(joint)])},
+                     {"joint", joint < 0 ? nlohmann::json() : nlohmann::json(json_text(skeleton.names[static_cast<std::size_t>(joint)]))},
                      {"state", role_state(match, r)}});
   }
-  return {{"map", map.name}, {"map_file", map.source}, {"complete", match.complete()}, {"roles", roles}};
+  return {{"map", json_text(map.name)}, {"map_file", json_text(map.source)}, {"complete", match.complete()},
+          {"roles", roles}};
 }
 
 void print_skeleton(const JointMap& map, const JointMapMatch& match,
@@ -119,6 +126,20 @@ std::string preset_list() {
   return names;
 }
 
+// The joint tree is drawn by indenting names two spaces per level, in a column as wide as the
+// widest name. Both are capped, so that the output stays linear in the file's size: a
+// 100,000-level chain once took 55 s and ~20 GB (each line padded to 200,000 columns). Deeper
+// joints show their depth instead; longer names run past the column.
+constexpr std::size_t kIndentedLevels = 16;
+constexpr std::size_t kNameColumn = 48;
+
+// (A name is the file's bytes: a NUL or a control character in it is shown as \xNN.)
+std::string indented_name(const BvhJoint& joint, std::size_t depth) {
+  const std::string name = dancepro::io::printable(joint.name);
+  if (depth <= kIndentedLevels) return std::string(2 * depth, ' ') + name;
+  return std::string(2 * kIndentedLevels, ' ') + "[depth " + std::to_string(depth) + "] " + name;
+}
+
 void print_summary(const std::string& path, const BvhFile& bvh) {
   int roots = 0;
   for (const BvhJoint& joint : bvh.joints) roots += joint.parent < 0 ? 1 : 0;
@@ -128,15 +149,15 @@ void print_summary(const std::string& path, const BvhFile& bvh) {
   std::printf("channels: %d per frame\n", bvh.channel_count());
   std::printf("frames: %lld at %.3f fps (Frame Time %g s), duration %.3f s\n",
               static_cast<long long>(bvh.frame_count), bvh.fps(), bvh.frame_time, bvh.duration());
-  // Names indented by depth, in a column as wide as the widest.
+  // Names indented by depth, in a column as wide as the widest (both capped, above).
   std::vector<std::string> names;
   std::vector<std::size_t> depth(bvh.joints.size(), 0);
   std::size_t width = 0;
   for (std::size_t j = 0; j < bvh.joints.size(); ++j) {
     const BvhJoint& joint = bvh.joints[j];
     if (joint.parent >= 0) depth[j] = depth[static_cast<std::size_t>(joint.parent)] + 1;
-    names.push_back(std::string(2 * depth[j], ' ') + joint.name);
-    width = std::max(width, names.back().size());
+    names.push_back(indented_name(joint, depth[j]));
+    width = std::min(kNameColumn, std::max(width, names.back().size()));
   }
   for (std::size_t j = 0; j < bvh.joints.size(); ++j) {
     const BvhJoint& joint = bvh.joints[j];
@@ -154,7 +175,9 @@ int main(int argc, char** argv) {
   std::string skeleton_arg;
   std::string rewrite;
   int decimals = 6;
-  app.add_option("FILE", input, "BVH file")->required()->check(CLI::ExistingFile);
+  // Not ->required()->check(CLI::ExistingFile): CLI11 names the option in its messages, which
+  // printed the placeholder "error: FILE: File does not exist: …"; the reader names the file.
+  app.add_option("FILE", input, "BVH file");
   app.add_flag("--json", json, "print the summary as JSON");
   app.add_option("--skeleton", skeleton_arg,
                  "joint map to apply: a preset (" + preset_list() + "), a YAML map, or auto");
@@ -163,6 +186,7 @@ int main(int argc, char** argv) {
                                          "for the shortest text that reads back exactly")
       ->check(CLI::Range(-1, 17));
   return dancepro::io::run_tool(app, argc, argv, [&] {
+    if (input.empty()) throw dancepro::Error("give the BVH file to inspect: inspect FILE.bvh [--json]");
     const BvhFile bvh = dancepro::motion::read_bvh(input);
     // The map is resolved before anything is printed, so that a bad --skeleton prints only the error.
     std::optional<dancepro::motion::Skeleton> skeleton;

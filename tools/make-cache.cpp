@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
   app.add_option("--bits", options.direction_bits, "octahedral bits per axis (8: int8, 9-16: int16)")->check(CLI::Range(4, 16));
   app.add_option("--preset", preset_name, "music feature preset: exact, official or a YAML file");
   app.add_option("--description", options.description, "free text kept in the cache");
-  app.add_option("--threads", source.threads, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  // A plain range: CLI::NonNegativeNumber's message printed DBL_MAX (309 digits).
+  app.add_option("--threads", source.threads, "worker threads (0: all cores)")->check(CLI::Range(0, 4096));
   app.add_option("--out", out, "the cache file to write");
   app.add_option("--info", info, "print what a cache holds and exit")->check(CLI::ExistingFile);
   return io::run_tool(app, argc, argv, [&] {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -72,14 +73,20 @@ DtwResult run_dtw(CostView<Cost> view, const DtwOptions& options) {
     finite = detail::run_portable_kernel<Cost, float>(cost, backpointers);
   if (!finite) throw_non_finite(cost, band);
 
+  // Every cost is finite, so a chain that leaves the allowed cells, or a non-finite sum along
+  // the path, means the accumulation overflowed (strip_backpointers.hpp).
+  const char* type = float64 ? "float64" : "float32";
+  std::optional<Path> path = backpointers.backtrack();
+  if (!path)
+    throw Error(std::string("dtw: the accumulated cost overflows ") + type +
+                " (the costs are too large to add along a path; scale them down)");
   DtwResult result;
-  result.path = backpointers.backtrack();
+  result.path = std::move(*path);
   result.total_cost = float64 ? path_cost<double>(cost, result.path)
                               : path_cost<float>(cost, result.path);
   if (!std::isfinite(result.total_cost))
-    throw Error("dtw: the accumulated cost overflows " +
-                std::string(float64 ? "float64" : "float32") + " (" +
-                std::to_string(result.total_cost) + ")");
+    throw Error(std::string("dtw: the accumulated cost overflows ") + type + " (" +
+                std::to_string(result.total_cost) + "; the costs are too large to add along a path)");
   return result;
 }
 

@@ -115,17 +115,25 @@ __global__ void __launch_bounds__(kMaxThreads) dtw_batch_kernel(const KernelArgs
     __syncthreads();
   }
   const bool bad = __syncthreads_or(bad_cost);
+  // D at the end cell is ±inf only when the accumulation overflowed (every cost is finite). Then
+  // there is no path to follow: the +inf borders and forbidden cells tie with +inf, and the
+  // chain could step out of the matrix. The total is that infinity and the path empty.
+  const int end = rows + cols - 2;
+  const Accumulator end_cost = diagonals[(end % 3) * a.rows + rows - 1];
+  const bool overflowed = !bad && !isfinite(end_cost);
 
   // One thread backtracks, writing the path end → start and each column's run of rows.
   int* path = a.paths + static_cast<long long>(b) * (a.rows + a.cols - 1) * 2;
   int2* runs = a.column_runs + static_cast<long long>(b) * a.cols;
   if (threadIdx.x == 0) {
-    const int end = rows + cols - 2;
     if (bad) {
       a.total_costs[b] = __longlong_as_double(0x7ff8000000000000LL);  // NaN
       path_length = 0;
+    } else if (overflowed) {
+      a.total_costs[b] = static_cast<double>(end_cost);
+      path_length = 0;
     } else {
-      a.total_costs[b] = static_cast<double>(diagonals[(end % 3) * a.rows + rows - 1]);
+      a.total_costs[b] = static_cast<double>(end_cost);
       int i = rows - 1;
       int j = cols - 1;
       int n = 0;
@@ -175,7 +183,7 @@ __global__ void __launch_bounds__(kMaxThreads) dtw_batch_kernel(const KernelArgs
         float value = i == j ? 1.0f : 0.0f;  // the identity outside the block
         if (i < rows && j < cols) {
           const int2 run = runs[j];
-          value = !bad && i >= run.x && i < run.x + run.y ? 1.0f / static_cast<float>(run.y) : 0.0f;
+          value = !bad && !overflowed && i >= run.x && i < run.x + run.y ? 1.0f / static_cast<float>(run.y) : 0.0f;
         }
         w[static_cast<long long>(i) * a.cols + j] = value;
       }

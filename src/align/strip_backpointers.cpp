@@ -1,7 +1,7 @@
 #include "strip_backpointers.hpp"
 
 #include <algorithm>
-#include <stdexcept>
+#include <optional>
 
 namespace dancepro::align::detail {
 namespace {
@@ -68,21 +68,24 @@ Predecessor StripBackpointers::get(std::int64_t row, std::int64_t col) const {
   return Predecessor::Up;
 }
 
-Path StripBackpointers::backtrack() const {
+std::optional<Path> StripBackpointers::backtrack() const {
   Path path;
   path.reserve(static_cast<std::size_t>(rows_ + cols_ - 1));
   std::int64_t i = rows_ - 1;
   std::int64_t j = cols_ - 1;
   path.push_back({i, j});
   while (i > 0 || j > 0) {
-    // In the first row and column the kernels' +inf borders leave one finite predecessor, so the
-    // chain cannot leave the matrix; a step outside it would be a kernel bug.
     switch (get(i, j)) {
       case Predecessor::Diagonal: --i, --j; break;
       case Predecessor::Left: --j; break;
       case Predecessor::Up: --i; break;
     }
-    if (i < 0 || j < 0) throw std::logic_error("DTW backtracking left the matrix");
+    // Where D is finite the recorded predecessor has the finite minimum, so it is an allowed cell
+    // (the borders and forbidden cells are +inf). Where the accumulation overflowed to +inf they
+    // tie with it and the chain can step out: that is the caller's overflow, not a path.
+    if (i < 0 || j < 0) return std::nullopt;
+    const ColumnRange allowed = allowed_columns(band_, i, cols_);
+    if (j < allowed.first || j > allowed.last) return std::nullopt;
     path.push_back({i, j});
   }
   std::reverse(path.begin(), path.end());

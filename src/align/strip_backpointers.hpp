@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "dancepro/align/band.hpp"
@@ -49,8 +50,10 @@ class StripBackpointers {
   // The recorded predecessor of an allowed cell (the diagonal bit wins over the left bit).
   Predecessor get(std::int64_t row, std::int64_t col) const;
 
-  // The predecessor chain from (rows−1, cols−1) back to (0, 0), returned start → end.
-  Path backtrack() const;
+  // The predecessor chain from (rows−1, cols−1) back to (0, 0), returned start → end; none if
+  // the chain leaves the allowed cells, which only an accumulation that overflowed to +inf
+  // makes it do (ties with the +inf borders and forbidden cells).
+  std::optional<Path> backtrack() const;
 
   std::size_t bytes() const { return words_.size() * sizeof(std::uint32_t); }
   // What the constructor would allocate, without allocating it.

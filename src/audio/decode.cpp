@@ -1,5 +1,6 @@
 #include "dancepro/audio/decode.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -73,6 +74,18 @@ class SilencedStderr {
   int saved_ = -1;
 };
 
+// libsndfile's reason for an sf_open that failed. Its MPEG decoder (1.2) reports a file it finds
+// no frames in as "File does not exist or is not a regular file (possibly a pipe?)", which is
+// false here: decode_audio has just seen the file exist. That reason is replaced by what it means.
+std::string open_failure_reason(const std::filesystem::path& path) {
+  std::string reason = sf_strerror(nullptr);
+  if (!reason.empty() && reason.back() == '.') reason.pop_back();
+  std::error_code ec;
+  if (reason.find("does not exist") != std::string::npos && std::filesystem::is_regular_file(path, ec))
+    reason = "no audio stream found in the file";
+  return reason;
+}
+
 }  // namespace
 
 Audio decode_audio(const std::filesystem::path& path, const DecodeOptions& options) {
@@ -84,12 +97,9 @@ Audio decode_audio(const std::filesystem::path& path, const DecodeOptions& optio
   const SilencedStderr silence(options.quiet);
   SF_INFO info{};
   std::unique_ptr<SNDFILE, SndFileCloser> file(sf_open(name.c_str(), SFM_READ, &info));
-  if (!file) {
-    std::string reason = sf_strerror(nullptr);
-    if (!reason.empty() && reason.back() == '.') reason.pop_back();
+  if (!file)
     throw Error(name, "cannot decode: not an audio file libsndfile reads (WAV, AIFF, FLAC, Ogg, "
-                      "MP3, …), or damaged (libsndfile: " + reason + ")");
-  }
+                      "MP3, …), or damaged (libsndfile: " + open_failure_reason(path) + ")");
   if (info.channels < 1) throw Error(name, "the file declares no channels");
   if (info.samplerate < 1) throw Error(name, "the file declares no sample rate");
   if (info.frames < 1) throw Error(name, "the file holds no samples");
@@ -98,7 +108,12 @@ Audio decode_audio(const std::filesystem::path& path, const DecodeOptions& optio
   // read in blocks until the decoder stops rather than trusting it.
   const int channels = info.channels;
   std::vector<float> interleaved;
-  interleaved.reserve(static_cast<std::size_t>(info.frames) * channels);
+  // The header's frame count is untrusted (a damaged file may claim 2^62): the reservation is
+  // capped by the file's size, which bounds an uncompressed file's samples; a compressed file
+  // grows the vector as it decodes.
+  const std::uintmax_t file_bytes = std::filesystem::file_size(path, ec);
+  const auto claimed = static_cast<std::uintmax_t>(info.frames) * static_cast<std::uintmax_t>(channels);
+  interleaved.reserve(static_cast<std::size_t>(ec ? 0 : std::min(claimed, file_bytes)));
   std::vector<float> block(static_cast<std::size_t>(65536) * channels);
   for (;;) {
     const sf_count_t got = sf_readf_float(file.get(), block.data(), 65536);

@@ -3,10 +3,15 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <optional>
+#include <span>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "dancepro/augment/augment_dance.hpp"
 #include "dancepro/augment/random_stream.hpp"
@@ -49,9 +54,42 @@ ManifestItem describe(const DanceInput& input, int copy, std::uint64_t seed,
   return item;
 }
 
+// Why a copy cannot be written, or an empty string: a NaN or inf in its ground truth or its BVH
+// values (IK or the warp overflowed on a dance with absurd values) would be written as "nan".
+std::string non_finite_reason(std::span<const double> gt_index, std::span<const double> values) {
+  for (std::size_t j = 0; j < gt_index.size(); ++j)
+    if (!std::isfinite(gt_index[j]))
+      return "its ground truth is not finite at music frame " + std::to_string(j);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      return "its BVH value " + std::to_string(i) + " is not finite (the dance's values are too large)";
+  return {};
+}
+
+// A copy's two files, both written to temporaries and only then moved into place, the ground
+// truth first: a <stem>.bvh is never visible without the <stem>.gt_index.npy it goes with. (A
+// kill between the two renames leaves a .gt_index.npy alone, which no reader looks for without
+// its .bvh; and manifest.json, written last, lists only complete copies.)
+void write_copy(const fs::path& stem, std::span<const double> gt_index, const motion::BvhFile& bvh,
+                const motion::BvhWriteOptions& options, const std::function<void()>& before_commit) {
+  const std::int64_t shape[] = {static_cast<std::int64_t>(gt_index.size())};
+  const std::vector<std::byte> npy = io::serialize_npy(io::DType::Float64, shape, gt_index.data());
+  const std::string text = motion::format_bvh(bvh, options);
+  io::AtomicFile truth(fs::path(stem.string() + ".gt_index.npy"));
+  truth.stream().write(reinterpret_cast<const char*>(npy.data()), static_cast<std::streamsize>(npy.size()));
+  io::AtomicFile dance(fs::path(stem.string() + ".bvh"));
+  dance.stream().write(text.data(), static_cast<std::streamsize>(text.size()));
+  truth.finish();
+  dance.finish();
+  before_commit();
+  truth.commit();
+  dance.commit();
+}
+
 // Reads, analyses and augments one dance; writes its copies. Errors about the input become
 // skipped entries; errors about the output propagate.
-DanceOutcome augment_one(const DanceInput& input, const AugmentJob& job, int ik_threads) {
+DanceOutcome augment_one(const DanceInput& input, const AugmentJob& job, int ik_threads,
+                         const std::function<void()>& before_commit) {
   DanceOutcome outcome;
   motion::BvhFile layout;
   motion::Motion professional;
@@ -76,11 +114,13 @@ DanceOutcome augment_one(const DanceInput& input, const AugmentJob& job, int ik_
       outcome.skipped.push_back({amateur_stem(input.name, k), e.what()});
       continue;
     }
-    const fs::path stem = job.out_dir / amateur_stem(input.name, k);
-    const std::int64_t shape[] = {static_cast<std::int64_t>(amateur->gt_index.size())};
-    io::write_npy<double>(fs::path(stem.string() + ".gt_index.npy"), amateur->gt_index, shape);
-    motion::write_bvh(fs::path(stem.string() + ".bvh"),
-                      motion::bvh_from_motion(amateur->motion, layout), bvh_options);
+    const motion::BvhFile copy = motion::bvh_from_motion(amateur->motion, layout);
+    if (const std::string why = non_finite_reason(amateur->gt_index, copy.values); !why.empty()) {
+      outcome.skipped.push_back({amateur_stem(input.name, k), why});
+      continue;
+    }
+    write_copy(job.out_dir / amateur_stem(input.name, k), amateur->gt_index, copy, bvh_options,
+               before_commit);
     outcome.items.push_back(
         describe(input, k, seed, professional, analysis, std::move(*amateur)));
   }
@@ -109,13 +149,25 @@ AugmentReport run_augment_job(const AugmentJob& job) {
   std::mutex mutex;  // guards `failure` and `progress`
   std::optional<io::Progress> progress;
   if (job.show_progress) progress.emplace("augment", static_cast<std::int64_t>(dances.size()), "dances");
+  // A manifest already in the folder describes copies this run is about to replace: it goes
+  // before the first of them does, so that a run that dies (or is killed) midway leaves no
+  // manifest at all rather than one that describes other files.
+  const fs::path manifest_path = job.out_dir / "manifest.json";
+  std::once_flag old_manifest_removed;
+  const std::function<void()> before_commit = [&] {
+    std::call_once(old_manifest_removed, [&] {
+      std::error_code error;
+      fs::remove(manifest_path, error);
+      if (error) throw Error(manifest_path.string(), "cannot remove the old manifest: " + error.message());
+    });
+  };
 
   const auto work = [&] {
     while (!failed) {
       const std::size_t i = next++;
       if (i >= dances.size()) break;
       try {
-        outcomes[i] = augment_one(dances[i], job, ik_threads);
+        outcomes[i] = augment_one(dances[i], job, ik_threads, before_commit);
       } catch (...) {
         std::lock_guard lock(mutex);
         if (!failure) failure = std::current_exception();
@@ -138,9 +190,11 @@ AugmentReport run_augment_job(const AugmentJob& job) {
     std::move(outcome.items.begin(), outcome.items.end(), std::back_inserter(report.items));
     std::move(outcome.skipped.begin(), outcome.skipped.end(), std::back_inserter(report.skipped));
   }
+  // With nothing made there is nothing to describe: no manifest (and any old one is untouched,
+  // since no file it names was replaced).
+  if (report.items.empty()) return report;
   const ManifestContext context{job.out_dir, job.seed, job.copies, job.config};
-  io::write_file_atomically(job.out_dir / "manifest.json",
-                            format_manifest(context, report.items, report.skipped));
+  io::write_file_atomically(manifest_path, format_manifest(context, report.items, report.skipped));
   return report;
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "dancepro/io/error.hpp"
+#include "dancepro/io/utf8.hpp"
 
 namespace dancepro::augment {
 namespace {
@@ -71,6 +72,15 @@ std::string resolve_song(DanceInput& dance, const InputSources& sources,
   return {};
 }
 
+std::string non_utf8_reason(const DanceInput& dance) {
+  const char* what = !io::is_valid_utf8(dance.name)                ? "its name"
+                     : !io::is_valid_utf8(dance.bvh.string())       ? "its BVH path"
+                     : !io::is_valid_utf8(dance.song_file.string()) ? "its song's path"
+                                                                    : nullptr;
+  if (!what) return {};
+  return std::string(what) + " is not valid UTF-8, which manifest.json (JSON) cannot hold; rename it";
+}
+
 }  // namespace
 
 std::string aistpp_song_id(std::string_view name) {
@@ -110,10 +120,14 @@ DanceList list_dances(const InputSources& sources) {
     dance.split_index = static_cast<int>(i);
     std::string reason;
     if (!seen.insert(dance.name).second) reason = "listed more than once";
-    else if (!fs::is_regular_file(dance.bvh)) reason = "no BVH file at " + dance.bvh.string();
+    else if (!fs::is_regular_file(dance.bvh)) reason = "no BVH file at " + io::printable(dance.bvh.string());
     else reason = resolve_song(dance, sources, song_map);
+    // The manifest is JSON, which holds only UTF-8 text: a name or path in another encoding
+    // (caf\xe9.bvh, Latin-1) could not be written into it, so the dance is skipped, its name
+    // shown with \xNN escapes.
+    if (reason.empty()) reason = non_utf8_reason(dance);
     if (reason.empty()) list.dances.push_back(std::move(dance));
-    else list.skipped.push_back({dance.name, reason});
+    else list.skipped.push_back({io::escape_invalid_utf8(dance.name), reason});
   }
   return list;
 }

@@ -5,6 +5,9 @@
 
 #include <cmath>
 
+#include "dancepro/io/error.hpp"
+#include "dancepro/io/utf8.hpp"
+
 namespace dancepro::augment {
 namespace {
 
@@ -135,9 +138,18 @@ std::string format_manifest(const ManifestContext& context, std::span<const Mani
   for (const auto& item : items) list.push_back(item_json(item, context.out_dir, joints));
   manifest["items"] = std::move(list);
   json skipped_list = json::array();
-  for (const auto& s : skipped) skipped_list.push_back({{"name", s.name}, {"reason", s.reason}});
+  // A reason may quote a path, and paths are bytes: JSON holds only UTF-8.
+  for (const auto& s : skipped)
+    skipped_list.push_back({{"name", io::escape_invalid_utf8(s.name)}, {"reason", io::escape_invalid_utf8(s.reason)}});
   manifest["skipped"] = std::move(skipped_list);
-  return manifest.dump(1) + "\n";
+  try {
+    return manifest.dump(1) + "\n";
+  } catch (const json::type_error& e) {
+    // list_dances skips dances whose names or paths are not UTF-8, so this is a path the run
+    // itself made (the output folder's): say which text it was, not nlohmann's byte index.
+    throw Error((context.out_dir / "manifest.json").string(),
+                std::string("cannot be written: a path in it is not valid UTF-8 (") + e.what() + ")");
+  }
 }
 
 }  // namespace dancepro::augment

@@ -1,5 +1,7 @@
 #include "dancepro/eval/untouched_input.hpp"
 
+#include <cmath>
+
 #include "dancepro/eval/geometric_features.hpp"
 #include "dancepro/eval/pose_error.hpp"
 #include "dancepro/eval/time_error.hpp"
@@ -51,6 +53,30 @@ double dance_beat_align(const DancePositions& dance, std::span<const int> music_
   return beat_align_score(music_beats, beats, static_cast<int>(dance.frames), variant);
 }
 
+// Runs one dance's part of the evaluation; an error about its contents (too short, a value that
+// overflows) names its file.
+template <class F>
+auto for_dance(const DancePositions& dance, F&& compute) {
+  try {
+    return compute();
+  } catch (const Error& e) {
+    if (!e.file().empty()) throw;
+    throw Error(dance.bvh.string(), e.message());
+  }
+}
+
+// Features that overflowed (a BVH value of 1e308) are refused at their dance, before the
+// Fréchet distance would report them without saying whose they are.
+DanceFeatures checked_features_of(const DancePositions& dance, const UntouchedInputOptions& options) {
+  return for_dance(dance, [&] {
+    DanceFeatures f = features_of(dance, options);
+    if (!f.kinetic.allFinite()) throw Error("kinetic features are not finite (the dance's values are too large)");
+    if (options.geometric && !f.geometric.allFinite())
+      throw Error("geometric features are not finite (the dance's values are too large)");
+    return f;
+  });
+}
+
 }  // namespace
 
 UntouchedInputMetrics evaluate_untouched_input(const DanceSet& set, const UntouchedInputOptions& options) {
@@ -67,12 +93,15 @@ UntouchedInputMetrics evaluate_untouched_input(const DanceSet& set, const Untouc
     DanceMetrics metrics;
     metrics.name = dance.name;
     metrics.frames = dance.frames;
-    metrics.time_error = time_error(identity_alignment(dance.frames), amateur.gt_index);
+    metrics.time_error = for_dance(dance, [&] { return time_error(identity_alignment(dance.frames), amateur.gt_index); });
     const DancePositions& professional = set.professionals.at(amateur.professional);
-    metrics.pose_error = dance_pose_error(dance, professional, options);
+    metrics.pose_error = for_dance(dance, [&] { return dance_pose_error(dance, professional, options); });
+    if (!std::isfinite(metrics.pose_error))
+      throw Error(dance.bvh.string(), "PoseError is not finite (the dance's values are too large)");
     if (set.has_music_beats) {
-      metrics.beat_align = dance_beat_align(dance, amateur.music_beats, options.beat_align);
-      metrics.professional_beat_align = dance_beat_align(professional, amateur.music_beats, options.beat_align);
+      metrics.beat_align = for_dance(dance, [&] { return dance_beat_align(dance, amateur.music_beats, options.beat_align); });
+      metrics.professional_beat_align =
+          for_dance(professional, [&] { return dance_beat_align(professional, amateur.music_beats, options.beat_align); });
       beat_aligns.push_back(metrics.beat_align);
       professional_beat_aligns.push_back(metrics.professional_beat_align);
     }
@@ -80,11 +109,11 @@ UntouchedInputMetrics evaluate_untouched_input(const DanceSet& set, const Untouc
     time_errors.push_back(metrics.time_error);
     pose_errors.push_back(metrics.pose_error);
     result.dances.push_back(std::move(metrics));
-    amateur_features.push_back(features_of(dance, options));
+    amateur_features.push_back(checked_features_of(dance, options));
   }
   std::vector<DanceFeatures> reference_features;
   for (const DancePositions& professional : set.professionals)
-    reference_features.push_back(features_of(professional, options));
+    reference_features.push_back(checked_features_of(professional, options));
 
   result.time_error = pool(time_errors, frames, options.pooling);
   result.time_error_spread = summarize(time_errors);

@@ -4,6 +4,9 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "dancepro/io/error.hpp"
+#include "dancepro/io/utf8.hpp"
+
 namespace dancepro::eval {
 namespace {
 
@@ -40,12 +43,26 @@ std::string fid_text(double value, const std::vector<int>& unscalable) {
               dims.c_str());
 }
 
-json summary_json(double value, const Summary& s) {
-  return {{"value", value}, {"mean", s.mean}, {"min", s.min}, {"median", s.median}, {"max", s.max}};
+// JSON has no NaN: a metric that was not computed (NaN) is null. An infinite one is an overflow
+// that must not pass as "not computed", nor be written as nlohmann's null.
+json number_or_null(double value) {
+  if (std::isinf(value)) throw Error("a metric is infinite: refusing to write it as JSON");
+  return std::isnan(value) ? json(nullptr) : json(value);
 }
 
-// JSON has no NaN: a metric that was not computed is null.
-json number_or_null(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
+json finite_number(double value) {
+  if (!std::isfinite(value)) throw Error("a metric is not finite: refusing to write it as JSON");
+  return value;
+}
+
+// JSON holds only UTF-8; a path is bytes (a folder named in Latin-1): those bytes become \xNN.
+std::string json_text(const std::string& text) { return io::escape_invalid_utf8(text); }
+
+json summary_json(double value, const Summary& s) {
+  return {{"value", finite_number(value)}, {"mean", finite_number(s.mean)}, {"min", finite_number(s.min)},
+          {"median", finite_number(s.median)}, {"max", finite_number(s.max)}};
+}
+
 
 }  // namespace
 
@@ -111,17 +128,17 @@ std::string format_untouched_input_json(const AmateurManifest& manifest, const U
   for (const DanceMetrics& d : metrics.dances)
     dances.push_back({{"name", d.name},
                       {"frames", d.frames},
-                      {"time_error", d.time_error},
-                      {"pose_error", d.pose_error},
+                      {"time_error", finite_number(d.time_error)},
+                      {"pose_error", finite_number(d.pose_error)},
                       {"beat_align", number_or_null(d.beat_align)},
                       {"professional_beat_align", number_or_null(d.professional_beat_align)}});
 
   const json report = {
-      {"manifest", manifest.file.string()},
+      {"manifest", json_text(manifest.file.string())},
       {"schema", manifest.schema},
       {"alignment", "identity"},
       {"options",
-       {{"joint_map", metrics.joint_map},
+       {{"joint_map", json_text(metrics.joint_map)},
         {"pose_space", option_name(options.pose_space)},
         {"pose_joints", options.pose_include_root ? 21 : 20},
         {"pool", option_name(options.pooling)},

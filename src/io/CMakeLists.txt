@@ -6,4 +6,5 @@ target_sources(dancepro PRIVATE
   progress.cpp
   config.cpp
   tool.cpp
+  utf8.cpp
 )

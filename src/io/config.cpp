@@ -3,7 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
+#include <limits>
 #include <map>
+#include <type_traits>
 #include <sstream>
 
 #include "dancepro/io/error.hpp"
@@ -25,14 +27,32 @@ Origin origin_of(const std::string& file, const YAML::Node& node) {
   return {file, node.Mark().line >= 0 ? node.Mark().line + 1 : 0};
 }
 
+// Whether `text` is a decimal integer literal (so that a failed conversion means its magnitude).
+bool is_integer_literal(const std::string& text) {
+  std::size_t at = !text.empty() && (text[0] == '-' || text[0] == '+') ? 1 : 0;
+  if (at == text.size()) return false;
+  for (; at < text.size(); ++at)
+    if (text[at] < '0' || text[at] > '9') return false;
+  return true;
+}
+
 template <class T>
 T scalar_as(const YAML::Node& node, const std::string& path, const char* expected,
             const Origin& at) {
-  if (!node.IsScalar()) fail(at, path + ": expected " + expected);
+  // An integer field says which integers it holds: 10^12 is an integer, just not an `int`.
+  std::string wanted = expected;
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>)
+    wanted += " from " + std::to_string(std::numeric_limits<T>::min()) + " to " +
+              std::to_string(std::numeric_limits<T>::max());
+  if (!node.IsScalar()) fail(at, path + ": expected " + wanted);
   try {
     return node.as<T>();
   } catch (const YAML::Exception&) {
-    fail(at, path + ": expected " + expected + ", got '" + node.Scalar() + "'");
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+      if (is_integer_literal(node.Scalar()))
+        fail(at, path + ": " + node.Scalar() + " is out of range (expected " + wanted + ")");
+    }
+    fail(at, path + ": expected " + wanted + ", got '" + node.Scalar() + "'");
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -38,6 +39,12 @@ const DTypeInfo& info(DType dtype) {
   for (const auto& i : kDTypes)
     if (i.dtype == dtype) return i;
   throw std::logic_error("unknown DType");
+}
+
+std::string shape_text(std::span<const std::int64_t> shape) {
+  std::string text = "(";
+  for (std::size_t k = 0; k < shape.size(); ++k) text += (k ? ", " : "") + std::to_string(shape[k]);
+  return text + (shape.size() == 1 ? ",)" : ")");
 }
 
 // The header is a Python dict literal; numpy writes it in one fixed shape, but hand-made files
@@ -102,6 +109,23 @@ Header parse_header(const std::string& text, const std::string& source) {
   return header;
 }
 
+// Bytes of an array of `shape` and `element_size`, or an Error naming the limit when the count
+// overflows: elements and bytes must both fit in a signed 64-bit integer (what the shape, an
+// Eigen index and a file offset hold).
+std::size_t checked_byte_count(std::span<const std::int64_t> shape, std::size_t element_size,
+                               const std::string& source) {
+  constexpr auto kLimit = std::numeric_limits<std::int64_t>::max();
+  std::int64_t bytes = static_cast<std::int64_t>(element_size);
+  for (const std::int64_t n : shape) {
+    if (n < 0) throw Error(source, "negative dimension " + std::to_string(n) + " in the shape");
+    if (n != 0 && bytes > kLimit / n)
+      throw Error(source, "the shape " + shape_text(shape) + " of " + std::to_string(element_size) +
+                              "-byte elements holds more than 2^63 - 1 bytes");
+    bytes *= n;
+  }
+  return static_cast<std::size_t>(bytes);
+}
+
 void byteswap_elements(std::vector<std::byte>& bytes, std::size_t element_size) {
   for (std::size_t i = 0; i + element_size <= bytes.size(); i += element_size)
     std::reverse(bytes.begin() + static_cast<std::ptrdiff_t>(i),
@@ -145,6 +169,28 @@ void convert_from(const std::vector<std::byte>& bytes, std::vector<T>& out) {
     S s;
     std::memcpy(&s, &bytes[i * sizeof(S)], sizeof(S));
     out[i] = static_cast<T>(s);
+  }
+}
+
+// Every file this project writes holds features, costs, paths or alignments, where NaN or inf
+// means an overflow upstream: refused here, so that no tool writes one silently.
+void require_finite(DType dtype, const void* data, std::size_t count) {
+  const auto fail = [](std::size_t i, double value) {
+    throw Error("refusing to write a non-finite value (element " + std::to_string(i) + " is " +
+                std::to_string(value) + ")");
+  };
+  if (dtype == DType::Float32) {
+    const auto* values = static_cast<const float*>(data);
+    for (std::size_t i = 0; i < count; ++i)
+      if (!std::isfinite(values[i])) fail(i, values[i]);
+  } else if (dtype == DType::Float64) {
+    const auto* values = static_cast<const double*>(data);
+    for (std::size_t i = 0; i < count; ++i)
+      if (!std::isfinite(values[i])) fail(i, values[i]);
+  } else if (dtype == DType::Float16) {
+    const auto* values = static_cast<const std::uint16_t*>(data);
+    for (std::size_t i = 0; i < count; ++i)
+      if ((values[i] & 0x7c00) == 0x7c00) fail(i, half_to_double(values[i]));
   }
 }
 
@@ -225,7 +271,9 @@ NpyArray parse_npy(std::span<const std::byte> file, const std::string& source) {
   NpyArray array;
   array.dtype = found->dtype;
   array.shape = header.shape;
-  const auto bytes_needed = static_cast<std::size_t>(array.size()) * found->size;
+  // The header is untrusted: its shape's product may wrap around (2^32 x 2^32 is 0 in 64 bits)
+  // and must be checked before anything is sized from it. The data must then be in the file.
+  const std::size_t bytes_needed = checked_byte_count(header.shape, found->size, source);
   const std::size_t data_offset = offset + header_len;
   if (file.size() - data_offset < bytes_needed)
     throw Error(source, "truncated .npy data: expected " + std::to_string(bytes_needed) +
@@ -267,9 +315,8 @@ std::vector<std::byte> serialize_npy(DType dtype, std::span<const std::int64_t> 
   header.append((64 - unpadded % 64) % 64, ' ');
   header += '\n';
 
-  const std::int64_t count = std::accumulate(shape.begin(), shape.end(), std::int64_t{1},
-                                             std::multiplies<>());
-  const std::size_t data_size = static_cast<std::size_t>(count) * dtype_size(dtype);
+  const std::size_t data_size = checked_byte_count(shape, dtype_size(dtype), std::string());
+  require_finite(dtype, data, data_size / dtype_size(dtype));
   std::vector<std::byte> out(kMagicSize + 4 + header.size() + data_size);
   std::memcpy(out.data(), kMagic, kMagicSize);
   out[6] = std::byte{1};
@@ -283,7 +330,13 @@ std::vector<std::byte> serialize_npy(DType dtype, std::span<const std::int64_t> 
 
 void write_npy(const std::filesystem::path& path, DType dtype,
                std::span<const std::int64_t> shape, const void* data) {
-  const auto bytes = serialize_npy(dtype, shape, data);
+  std::vector<std::byte> bytes;
+  try {
+    bytes = serialize_npy(dtype, shape, data);
+  } catch (const Error& e) {
+    if (!e.file().empty()) throw;
+    throw Error(path.string(), e.message());
+  }
   write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()),
                                                bytes.size()));
 }

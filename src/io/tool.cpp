@@ -3,17 +3,36 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <string>
+#include <string_view>
 #include <thread>
 
 #include "dancepro/io/atomic_file.hpp"
 #include "dancepro/io/error.hpp"
+#include "dancepro/io/utf8.hpp"
 
 namespace dancepro::io {
 
+namespace {
+
+// One line on stderr, whole: a message may quote bytes of a file (a NUL would end it for
+// printf, a newline would make two lines) or a file name that is not UTF-8.
+void print_line(const char* prefix, std::string_view message) {
+  const std::string text = std::string(prefix) + printable(message) + "\n";
+  std::fwrite(text.data(), 1, text.size(), stderr);
+}
+
+}  // namespace
+
 int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
   install_interrupt_cleanup();
+  // CLI11 checks required options before it reports the arguments it did not expect, so a
+  // mistyped flag hid behind "--out is required". The extras are collected instead and
+  // reported first, whatever else is wrong.
+  app.allow_extras();
   try {
     app.parse(argc, argv);
+    if (!app.remaining().empty()) throw CLI::ExtrasError(app.remaining());
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
@@ -21,19 +40,23 @@ int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& b
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    if (!app.remaining().empty()) {
+      print_line("error: ", CLI::ExtrasError(app.remaining()).what());
+    } else {
+      print_line("error: ", e.what());
+    }
     return kExitBadInput;
   }
   try {
     return body();
   } catch (const Error& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    print_line("error: ", e.what());
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "error: out of memory\n");
+    print_line("error: ", "out of memory");
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "internal error: %s\n", e.what());
+    print_line("internal error: ", e.what());
     return 1;
   }
 }

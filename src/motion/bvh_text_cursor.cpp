@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "dancepro/io/error.hpp"
+#include "dancepro/io/utf8.hpp"
 
 namespace dancepro::motion::detail {
 
@@ -33,8 +34,10 @@ bool is_keyword(std::string_view word, std::string_view keyword) {
 std::string in_quotes(std::string_view word) {
   constexpr std::size_t kShown = 40;
   // Built by appending: GCC 12 warns falsely (-Wrestrict, PR 105329) on "'" + std::string.
+  // The word's bytes are the file's: a NUL, a control character or a byte that is not UTF-8 is
+  // shown as \xNN, so that the message prints whole ('1.0\x002.0', not '1.0).
   std::string text(1, '\'');
-  text.append(word.substr(0, kShown));
+  text.append(io::printable(word.substr(0, kShown)));
   if (word.size() > kShown) text.append("…");
   text.push_back('\'');
   return text;

@@ -5,6 +5,7 @@
 #include <cuda_runtime.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -228,6 +229,21 @@ TEST(DtwCuda, FlagsAMatrixWithANonFiniteCostAndKeepsTheOthers) {
     EXPECT_EQ(gpu.total_costs[m], cpu.total_cost);
     EXPECT_EQ(gpu.paths[m], cpu.path);
   }
+}
+
+TEST(DtwCuda, FlagsAnOverflowingAccumulationWithAnEmptyPath) {
+  DANCEPRO_REQUIRE_CUDA_DEVICE();
+  // 1e308 everywhere: D overflows to +inf from the second step on, where it ties with the +inf
+  // borders; the backtracking must not follow it (issue 16, defect 2).
+  const DtwCudaBatch batch = shape(2, 40, 70);
+  std::vector<double> costs = random_costs<double>(2 * 40 * 70, 16, false);
+  std::fill(costs.begin(), costs.begin() + 40 * 70, 1e308);
+  const BatchResult gpu = run_on_gpu(costs, batch);
+  EXPECT_EQ(gpu.total_costs[0], std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(gpu.paths[0].empty());
+  const DtwResult cpu = dtw(block(costs, batch, 1));
+  EXPECT_EQ(gpu.total_costs[1], cpu.total_cost);
+  EXPECT_EQ(gpu.paths[1], cpu.path);
 }
 
 TEST(DtwCuda, RejectsInconsistentBatchesBeforeTouchingTheDevice) {

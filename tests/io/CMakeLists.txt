@@ -5,4 +5,5 @@ dancepro_test_suite(io SOURCES
   config_test.cpp
   error_test.cpp
   hashing_test.cpp
+  utf8_test.cpp
 )

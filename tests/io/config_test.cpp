@@ -70,6 +70,26 @@ TEST(Config, WrongTypeAndBadChoiceAreErrors) {
   EXPECT_THROW(load_config(e.schema(), {}, bad_choice), Error);
 }
 
+TEST(Config, AnIntegerOutOfRangeSaysTheRange) {
+  // Issue 16, defect 11: ik.iterations=10^12 said "expected an integer" of an integer.
+  Example e;
+  const std::vector<std::string> huge = {"copies=1000000000000"};
+  try {
+    load_config(e.schema(), {}, huge);
+    FAIL() << "no error";
+  } catch (const Error& err) {
+    EXPECT_EQ(err.message(),
+              "copies: 1000000000000 is out of range (expected an integer from -2147483648 to 2147483647)");
+  }
+  const std::vector<std::string> text = {"copies=10^12"};
+  try {
+    load_config(e.schema(), {}, text);
+    FAIL() << "no error";
+  } catch (const Error& err) {
+    EXPECT_EQ(err.message(), "copies: expected an integer from -2147483648 to 2147483647, got '10^12'");
+  }
+}
+
 TEST(Config, DumpIsReadableBackAsTheSameValues) {
   Example e;
   e.alpha = 0.25;

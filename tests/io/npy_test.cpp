@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
 
 #include "dancepro/io/error.hpp"
 #include "support/test_paths.hpp"
@@ -75,6 +78,55 @@ TEST(Npy, RejectsTruncatedData) {
     EXPECT_EQ(e.file(), "t.npy");
     EXPECT_NE(e.message().find("truncated"), std::string::npos);
   }
+}
+
+// A .npy file with `header_text` as its header and `data_bytes` zero bytes of data.
+std::vector<std::byte> npy_with_header(const std::string& header_text, std::size_t data_bytes) {
+  std::string header = header_text;
+  header.append((64 - (10 + header.size() + 1) % 64) % 64, ' ');
+  header += '\n';
+  std::vector<std::byte> file(10 + header.size() + data_bytes);
+  std::memcpy(file.data(), "\x93NUMPY\x01\x00", 8);
+  file[8] = static_cast<std::byte>(header.size());
+  std::memcpy(file.data() + 10, header.data(), header.size());
+  return file;
+}
+
+TEST(Npy, RejectsAShapeWhoseSizeOverflowsBeforeAllocating) {
+  // Issue 16, defect 4: 2^32 x 2^32 is 0 in 64 bits, so the old check passed and `dtw` then
+  // asked for 18446744073709551600 bytes. 2^31 x 2^31 doubles overflow only in bytes.
+  for (const char* shape : {"(4294967296, 4294967296)", "(2147483648, 2147483648)"}) {
+    SCOPED_TRACE(shape);
+    const auto file = npy_with_header(
+        std::string("{'descr': '<f8', 'fortran_order': False, 'shape': ") + shape + ", }", 32);
+    try {
+      parse_npy(file, "huge.npy");
+      FAIL() << "no error";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.file(), "huge.npy");
+      EXPECT_NE(e.message().find("more than 2^63 - 1 bytes"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Npy, RefusesToWriteNonFiniteFloats) {
+  // Issue 16, defect 5: features wrote NaN and inf from a BVH value of 1e308.
+  const auto dir = test::output_dir("npy");
+  const std::int64_t shape[] = {3};
+  const float values[] = {1, std::numeric_limits<float>::infinity(), 2};
+  try {
+    write_npy<float>(dir / "x.npy", values, shape);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), (dir / "x.npy").string());
+    EXPECT_NE(e.message().find("element 1 is inf"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.npy"));
+  const double nan[] = {std::numeric_limits<double>::quiet_NaN()};
+  const std::int64_t one[] = {1};
+  EXPECT_THROW(serialize_npy(DType::Float64, one, nan), Error);
+  const std::int64_t integers[] = {-1, 0, 7};
+  EXPECT_NO_THROW(serialize_npy(DType::Int64, shape, integers));
 }
 
 TEST(Npy, RejectsNonNpyAndMissingFiles) {

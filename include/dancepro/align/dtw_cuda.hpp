@@ -44,7 +44,8 @@ struct DtwCudaBatch {
 };
 
 // Device buffers the kernel writes. A matrix with a NaN or ±inf cost inside its band gets total
-// cost NaN, path length 0 and an all-zero W block (the CPU version throws instead).
+// cost NaN, path length 0 and an all-zero W block; one whose accumulation overflows gets total
+// cost ±inf, path length 0 and an all-zero W block (the CPU version throws for both).
 struct DtwCudaOutput {
   double* total_costs = nullptr;         // [batch]: D at the block's end cell, widened exactly
   std::int32_t* paths = nullptr;         // [batch, rows + cols − 1, 2]: (row, col), start → end;

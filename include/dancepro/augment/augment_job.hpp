@@ -1,9 +1,12 @@
 // A whole `augment` run: every dance × copies, in parallel, into an output folder.
 //
 // Per copy it writes <name>_<k>.gt_index.npy (float64 [frames]) and <name>_<k>.bvh (the
-// professional's hierarchy), each atomically, and at the end manifest.json (manifest.hpp). The
-// files depend only on the inputs, the config and the seed — not on the thread count or on which
-// other dances are in the list (RngStream::Dancepro).
+// professional's hierarchy): both to temporaries, then both moved into place, the ground truth
+// first, so that a .bvh is never there without its .gt_index.npy. At the end it writes
+// manifest.json (manifest.hpp), the record of a finished run: an old manifest is removed before
+// the first copy replaces a file, so that a run that dies midway leaves none, and a run that made
+// nothing writes none. The files depend only on the inputs, the config and the seed — not on the
+// thread count or on which other dances are in the list (RngStream::Dancepro).
 #pragma once
 
 #include <cstdint>
@@ -32,8 +35,10 @@ struct AugmentReport {
 };
 
 // Runs the job. An input that cannot be augmented (unreadable BVH, too short, missing joints, no
-// acceptable shifts) is skipped with its reason; the others go on. Throws dancepro::Error for a
-// bad config or when an output cannot be written (then no partial file is left behind).
+// acceptable shifts, a copy that is not finite) is skipped with its reason; the others go on.
+// Throws dancepro::Error for a bad config or when an output cannot be written (then no partial
+// file is left behind). With every input skipped, report.items is empty and no manifest is
+// written (the caller reports the failure).
 AugmentReport run_augment_job(const AugmentJob& job);
 
 }  // namespace dancepro::augment

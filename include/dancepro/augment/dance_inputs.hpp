@@ -20,7 +20,7 @@ struct DanceInput {
 };
 
 struct SkippedInput {
-  std::string name;    // a dance, or a dance copy "<name>_<k>"
+  std::string name;    // a dance, or a dance copy "<name>_<k>"; bytes that are not UTF-8 as \xNN
   std::string reason;  // one line
 };
 
@@ -45,7 +45,8 @@ struct InputSources {
 };
 
 // Throws dancepro::Error only when a list, folder or map itself cannot be read, or the sources
-// are contradictory (both or neither of split/input_dir).
+// are contradictory (both or neither of split/input_dir). A dance whose name, BVH path or song
+// path is not valid UTF-8 is skipped (the manifest is JSON and could not name it).
 DanceList list_dances(const InputSources& sources);
 
 // The song id inside an AIST++ dance name: the second-to-last '_'-separated field

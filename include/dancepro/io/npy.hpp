@@ -48,12 +48,16 @@ struct NpyArray {
 };
 
 // Throws dancepro::Error("PATH: …") for a missing, truncated or malformed file, an unsupported
-// dtype (structured, object, strings) or a shape whose size does not match the data.
+// dtype (structured, object, strings), a shape whose size does not match the data, or one whose
+// byte count does not fit in 63 bits (checked before anything is allocated).
 NpyArray read_npy(const std::filesystem::path& path);
 NpyArray parse_npy(std::span<const std::byte> file_bytes, const std::string& source_name);
 
 // Writes atomically (temporary file, then rename). `data` holds product(shape) elements of
 // `dtype`, C order, native endianness (this project only builds for little-endian hosts).
+// Throws dancepro::Error("PATH: …"), writing nothing, for a float array that holds NaN or ±inf:
+// every array this project writes is a feature, cost, path or alignment, where a non-finite
+// value is an overflow upstream that must not pass silently.
 void write_npy(const std::filesystem::path& path, DType dtype,
                std::span<const std::int64_t> shape, const void* data);
 
@@ -63,7 +67,8 @@ void write_npy(const std::filesystem::path& path, std::span<const T> values,
   write_npy(path, dtype_of<T>(), shape, values.data());
 }
 
-// The complete file contents that write_npy would write (for in-memory use and tests).
+// The complete file contents that write_npy would write (for in-memory use and tests); the same
+// checks, as an Error without a file.
 std::vector<std::byte> serialize_npy(DType dtype, std::span<const std::int64_t> shape,
                                      const void* data);
 

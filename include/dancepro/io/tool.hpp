@@ -13,7 +13,10 @@ namespace dancepro::io {
 
 inline constexpr int kExitBadInput = 2;
 
-// Parses argv into `app` (CLI11) and runs `body`, whose return value is the exit code.
+// Parses argv into `app` (CLI11) and runs `body`, whose return value is the exit code. An
+// argument `app` does not know is reported before any other parse error (a missing required
+// option among them). Messages are printed whole on one line, with control characters and
+// bytes that are not UTF-8 written as \xNN (io/utf8.hpp).
 int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 
 // The worker-thread count a tool should use: `requested` if > 0, else the number of cores.

@@ -17,6 +17,7 @@
 #include "dancepro/eval/untouched_input.hpp"
 #include "dancepro/eval/untouched_input_report.hpp"
 #include "dancepro/io/atomic_file.hpp"
+#include "dancepro/io/error.hpp"
 #include "dancepro/io/tool.hpp"
 
 int main(int argc, char** argv) {

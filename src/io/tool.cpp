@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 #include <thread>
+#include <vector>
 
 #include "dancepro/io/atomic_file.hpp"
 #include "dancepro/io/error.hpp"
@@ -22,6 +23,15 @@ void print_line(const char* prefix, std::string_view message) {
   std::fwrite(text.data(), 1, text.size(), stderr);
 }
 
+// CLI11's message for arguments it did not expect, in the order given (CLI::ExtrasError joins
+// them in reverse).
+std::string unexpected_arguments(const std::vector<std::string>& arguments) {
+  std::string text = arguments.size() > 1 ? "The following arguments were not expected:"
+                                          : "The following argument was not expected:";
+  for (const std::string& argument : arguments) text += " " + argument;
+  return text;
+}
+
 }  // namespace
 
 int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
@@ -32,7 +42,10 @@ int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& b
   app.allow_extras();
   try {
     app.parse(argc, argv);
-    if (!app.remaining().empty()) throw CLI::ExtrasError(app.remaining());
+    if (!app.remaining().empty()) {
+      print_line("error: ", unexpected_arguments(app.remaining()));
+      return kExitBadInput;
+    }
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
@@ -40,11 +53,7 @@ int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& b
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    if (!app.remaining().empty()) {
-      print_line("error: ", CLI::ExtrasError(app.remaining()).what());
-    } else {
-      print_line("error: ", e.what());
-    }
+    print_line("error: ", app.remaining().empty() ? std::string(e.what()) : unexpected_arguments(app.remaining()));
     return kExitBadInput;
   }
   try {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -198,6 +199,33 @@ TEST_P(DtwKernels, RejectsNaNAndInfinityWithTheirCell) {
   }
 }
 
+TEST_P(DtwKernels, ReportsAnAccumulationThatOverflowsAsAnError) {
+  // Issue 16, defect 2: 1e308 everywhere overflows D to +inf from the second step, where +inf
+  // ties with the borders; backtracking left the matrix ("internal error", exit 1). Wide, tall
+  // and banded shapes, and an overflow in one corner only.
+  struct Case {
+    std::int64_t rows, cols;
+    std::optional<Band> band;
+  };
+  for (const Case& c : {Case{3, 3, {}}, Case{20, 30, {}}, Case{70, 40, {}}, Case{64, 64, square_band(5)}}) {
+    SCOPED_TRACE(std::to_string(c.rows) + " x " + std::to_string(c.cols));
+    DtwOptions o;
+    o.kernel = GetParam();
+    o.band = c.band;
+    try {
+      dtw(CostMatrix<double>::Constant(c.rows, c.cols, 1e308), o);
+      FAIL() << "no error";
+    } catch (const Error& e) {
+      EXPECT_NE(e.message().find("overflows float64"), std::string::npos) << e.what();
+    }
+  }
+  CostMatrix<double> corner = CostMatrix<double>::Ones(30, 30);
+  corner.bottomRightCorner(3, 3).setConstant(1e308);
+  DtwOptions o;
+  o.kernel = GetParam();
+  EXPECT_THROW(dtw(corner, o), Error);
+}
+
 std::string kernel_test_name(const ::testing::TestParamInfo<DtwKernel>& kernel) {
   return kernel_name(kernel.param);
 }
@@ -232,6 +260,18 @@ TEST(Dtw, RejectsABandThatExcludesTheEndCell) {
 TEST(Dtw, RejectsAnOverflowingTotal) {
   const CostMatrix<double> cost = CostMatrix<double>::Constant(3, 3, 1e308);
   EXPECT_THROW(dtw(cost), Error);
+}
+
+TEST(Dtw, ReportsAFloat32AccumulationThatOverflowsAsAnError) {
+  // 1e308 is finite as a double cost but +inf once added in float32.
+  DtwOptions o;
+  o.accumulation = Accumulation::Float32;
+  try {
+    dtw(CostMatrix<double>::Constant(20, 30, 1e308), o);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(e.message().find("overflows float32"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Dtw, RejectsFloat32AccumulationOnTheAvx2Kernel) {

@@ -1,8 +1,10 @@
 // The `dtw` tool (tools/dtw.cpp), run as a user runs it.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "dancepro/io/npy.hpp"
 #include "golden_dtw.hpp"
@@ -89,6 +91,48 @@ TEST(DtwTool, RejectsANon2DCostAndWritesNothing) {
   EXPECT_NE(output.find("error: "), std::string::npos) << output;
   EXPECT_NE(output.find("2-D"), std::string::npos) << output;
   EXPECT_FALSE(std::filesystem::exists(dir / "path.npy"));
+}
+
+// Runs `dtw ARGUMENTS`; the exit code, with stdout and stderr in `output`.
+int run_dtw_tool(const std::string& arguments, std::string* output) {
+  return dancepro::test::run_command(quoted(dancepro::test::tool_path("dtw")) + " " + arguments, output);
+}
+
+TEST(DtwTool, AnOverflowingCostIsABadInputNotAnInternalError) {
+  // Issue 16, defect 2: "internal error: DTW backtracking left the matrix", exit 1.
+  const auto dir = dancepro::test::output_dir("dtw");
+  const std::vector<double> values(20 * 30, 1e308);
+  const std::int64_t shape[] = {20, 30};
+  io::write_npy<double>(dir / "big.npy", values, shape);
+  std::string output;
+  EXPECT_EQ(run_dtw_tool("--cost " + quoted(dir / "big.npy") + " --out " + quoted(dir / "path.npy"), &output), 2);
+  EXPECT_EQ(output.rfind("error: " + (dir / "big.npy").string() + ": dtw: the accumulated cost overflows float64", 0), 0u)
+      << output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "path.npy"));
+}
+
+TEST(DtwTool, AHeaderClaimingMoreThanTheFileHoldsIsRefusedBeforeAllocating) {
+  // Issue 16, defect 4: a header claiming 2^32 x 2^32 (0 in 64 bits) gave "out of memory".
+  const auto dir = dancepro::test::output_dir("dtw");
+  std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (4294967296, 4294967296), }";
+  header.append((64 - (10 + header.size() + 1) % 64) % 64, ' ');
+  header += '\n';
+  std::ofstream file(dir / "huge.npy", std::ios::binary);
+  file << std::string("\x93NUMPY\x01\x00", 8) << static_cast<char>(header.size()) << '\0' << header
+       << std::string(64, '\0');
+  file.close();
+  std::string output;
+  EXPECT_EQ(run_dtw_tool("--cost " + quoted(dir / "huge.npy") + " --out " + quoted(dir / "path.npy"), &output), 2);
+  EXPECT_EQ(output.rfind("error: " + (dir / "huge.npy").string() + ": the shape (4294967296, 4294967296)", 0), 0u)
+      << output;
+  EXPECT_NE(output.find("more than 2^63 - 1 bytes"), std::string::npos) << output;
+}
+
+TEST(DtwTool, AnUnknownFlagIsReportedBeforeTheMissingOnes) {
+  // Issue 16, defect 11: "--cost is required" hid the mistyped flag.
+  std::string output;
+  EXPECT_EQ(run_dtw_tool("--bnad 3", &output), 2);
+  EXPECT_EQ(output, "error: The following arguments were not expected: --bnad 3\n");
 }
 
 }  // namespace

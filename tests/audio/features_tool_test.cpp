@@ -139,6 +139,51 @@ TEST(FeaturesTool, RejectsNonFiniteSamples) {
   expect_rejected(dir / "inf.wav");
 }
 
+TEST(FeaturesTool, AnUndecodableMp3IsNotCalledMissing) {
+  // Issue 16, defect 11: libsndfile's MPEG reader says "File does not exist or is not a regular
+  // file" of a file that exists.
+  DANCEPRO_REQUIRE_DECODER();
+  const auto dir = dancepro::test::output_dir("undecodable");
+  std::ofstream(dir / "tag_only.mp3", std::ios::binary)
+      << std::string("ID3\x03\0\0\0\0\0\0", 10) << std::string(4000, '\0');
+  const ToolRun run = features("--music " + (dir / "tag_only.mp3").string() + " --kind mel --out " +
+                               (dir / "x.npy").string());
+  EXPECT_EQ(run.code, 2) << run.output;
+  EXPECT_NE(run.output.find("cannot decode"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("does not exist"), std::string::npos) << run.output;
+}
+
+TEST(FeaturesTool, FpsMustBeAPositiveNumber) {
+  // Issue 16, defect 9: --fps 0, -30 and nan were taken as "the preset's".
+  const auto out = dancepro::test::output_dir("fps0") / "never.npy";
+  for (const char* fps : {"0", "-30", "nan", "inf"}) {
+    SCOPED_TRACE(fps);
+    const ToolRun run = features("--music " + kClick.string() + " --kind mel --fps " + fps + " --out " + out.string());
+    EXPECT_EQ(run.code, 2) << run.output;
+    EXPECT_EQ(run.output.rfind("error: --fps ", 0), 0u) << run.output;
+    EXPECT_NE(run.output.find("must be a positive number"), std::string::npos) << run.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(FeaturesTool, ClipFramesBeyondADancesLengthAreRefusedBeforeAllocating) {
+  // Issue 16, defect 4: --frames 2000000000 sized a 640 GB clip, then "out of memory".
+  DANCEPRO_REQUIRE_DECODER();
+  const auto out = dancepro::test::output_dir("frames") / "never.npy";
+  const ToolRun run = features("--music " + kClick.string() + " --kind clip --frames 2000000000 --out " + out.string());
+  EXPECT_EQ(run.code, 2) << run.output;
+  EXPECT_EQ(run.output, "error: --frames 2000000000: a dance has 1 to 100000000 frames (the BVH reader's limit)\n");
+  EXPECT_EQ(features("--music " + kClick.string() + " --kind clip --frames 0 --out " + out.string()).code, 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(FeaturesTool, AnUnknownFlagIsReportedBeforeAMissingRequiredOne) {
+  // Issue 16, defect 11: "--out is required" hid the mistyped flag.
+  const ToolRun run = features("--music " + kClick.string() + " --kindd mel");
+  EXPECT_EQ(run.code, 2) << run.output;
+  EXPECT_EQ(run.output, "error: The following arguments were not expected: --kindd mel\n");
+}
+
 TEST(FeaturesTool, RejectsBadArgumentsWithExitTwo) {
   const auto out = dancepro::test::output_dir("args") / "never.npy";
   EXPECT_EQ(features("--music " + kClick.string() + " --kind spectrum --out " + out.string()).code, 2);

@@ -43,6 +43,26 @@ TEST(AistppSongId, IsTheSecondToLastField) {
   EXPECT_EQ(aistpp_song_id("dance"), "");
 }
 
+TEST(ListDances, ANameThatIsNotUtf8IsSkippedWithItsBytesEscaped) {
+  // Issue 16, defect 3: caf\xe9.bvh (Latin-1) ended the run with a JSON type error, after its
+  // copies were written. It cannot be named in manifest.json, so it is skipped, and said so.
+  const auto dir = test::output_dir("latin1");
+  fs::copy_file(professional_bvh_dir() / "gBR_sBM_cAll_d04_mBR0_ch01.bvh", dir / "caf\xe9.bvh");
+  fs::copy_file(professional_bvh_dir() / "gBR_sBM_cAll_d04_mBR0_ch01.bvh", dir / "cafe.bvh");
+  const auto list = list_dances(from_folder(dir));
+  ASSERT_EQ(list.dances.size(), 1u);
+  EXPECT_EQ(list.dances[0].name, "cafe");
+  ASSERT_EQ(list.skipped.size(), 1u);
+  EXPECT_EQ(list.skipped[0].name, "caf\\xE9");
+  EXPECT_NE(list.skipped[0].reason.find("not valid UTF-8"), std::string::npos) << list.skipped[0].reason;
+
+  const auto split = write(dir / "split.txt", "gBR_sBM_cAll_d04_mBR0_ch01\ngBR_sBM_cAll_d04_mBR0_\xe9\n");
+  const auto from_list = list_dances(from_split(split));
+  EXPECT_EQ(from_list.dances.size(), 1u);
+  ASSERT_EQ(from_list.skipped.size(), 1u);
+  EXPECT_EQ(from_list.skipped[0].name, "gBR_sBM_cAll_d04_mBR0_\\xE9");
+}
+
 TEST(ListDances, TheValSplitResolvesEveryDanceAndSong) {
   const auto list = list_dances(from_split(test::shared_dir() / "data/aistpp/splits/val.txt", kMusic));
   ASSERT_EQ(list.dances.size(), 20u);

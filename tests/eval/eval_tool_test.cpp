@@ -68,6 +68,36 @@ TEST(EvalTool, BadInputIsOneErrorLineAndExitCode2) {
   EXPECT_EQ(dancepro::test::run_command(tool + " --manifest " + quoted(dir / "absent.json"), &output), 2) << output;
 }
 
+TEST(EvalTool, TheJsonReportStaysValidForAManifestPathThatIsNotUtf8) {
+  // Issue 16, defect 3: a manifest in a folder named in Latin-1 stopped --json with a JSON type
+  // error (exit 1) after the metrics were computed. Its first 4 items, paths made absolute.
+  const auto folder = dancepro::test::output_dir("eval") / "caf\xe9";
+  std::filesystem::create_directories(folder);
+  nlohmann::json manifest = nlohmann::json::parse(std::ifstream(test::amateur_val_folder() / "manifest.json"));
+  nlohmann::json items = nlohmann::json::array();
+  for (std::size_t i = 0; i < 4; ++i) {
+    nlohmann::json item = manifest["items"][i];
+    for (const char* key : {"professional_bvh", "gt_index"})
+      item[key] = (test::amateur_val_folder() / item[key].get<std::string>()).lexically_normal().string();
+    items.push_back(item);
+  }
+  manifest["items"] = items;
+  std::ofstream(folder / "manifest.json") << manifest.dump();
+  const auto json_path = folder.parent_path() / "report.json";
+  std::string output;
+  ASSERT_EQ(dancepro::test::run_command(quoted(dancepro::test::tool_path("eval")) + " --manifest " +
+                                            quoted(folder / "manifest.json") + " --amateur-dir " +
+                                            quoted(test::amateur_val_bvh_dir()) + " --no-fid-g --no-beat-align --json " +
+                                            quoted(json_path),
+                                        &output),
+            0)
+      << output;
+  const auto report = nlohmann::json::parse(std::ifstream(json_path));
+  const std::string named = report["manifest"];
+  EXPECT_NE(named.find("caf\\xE9/manifest.json"), std::string::npos) << named;
+  EXPECT_EQ(report["dances"].size(), 4u);
+}
+
 TEST(EvalTool, AMissingAmateurBvhNamesTheFile) {
   std::string output;
   const auto empty = dancepro::test::output_dir("eval");

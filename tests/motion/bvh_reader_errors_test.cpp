@@ -162,6 +162,13 @@ TEST(BvhReader, RejectsNonNumericTokens) {
                "expected a number in OFFSET of joint 'Spine', found 'x'");
 }
 
+TEST(BvhReader, ShowsANulByteInAValueEscaped) {
+  // Issue 16, defect 11: the NUL ended the printed message at "non-numeric value '".
+  expect_error(replaced(kSample, "4 5 6", std::string("4 5\0" "7 6", 7)), 19,
+               "non-numeric value '5\\x007' in frame 1");
+  expect_error(replaced(kSample, "4 5 6", "4 caf\xe9 6"), 19, "non-numeric value 'caf\\xE9' in frame 1");
+}
+
 TEST(BvhReader, RejectsZeroFrameTime) {
   expect_error(replaced(kSample, "Frame Time: 0.033333", "Frame Time: 0"), 18,
                "Frame Time must be > 0, found '0'");

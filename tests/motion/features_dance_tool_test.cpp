@@ -1,6 +1,9 @@
 // The `features --dance` mode (tools/features.cpp), run as a user runs it, against the library.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <string>
+
 #include "dancepro/eval/kinetic_features.hpp"
 #include "dancepro/io/npy.hpp"
 #include "dancepro/motion/bone_directions.hpp"
@@ -80,6 +83,55 @@ TEST(FeaturesDanceTool, RejectsAMusicKindAndWritesNothing) {
   EXPECT_EQ(features("--kind beats --out " + out.string(), &log), 2);
   EXPECT_EQ(log, "error: --kind beats: not a kind of this input\n");
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// kDance with its `line`-th line (1-based) starting with `value` instead of its first number.
+std::filesystem::path dance_with_value(const std::filesystem::path& dir, int line, const std::string& value) {
+  std::ifstream in(kDance);
+  std::ofstream out(dir / "edited.bvh");
+  std::string text;
+  for (int n = 1; std::getline(in, text); ++n) {
+    if (n == line) text = value + text.substr(text.find(' '));
+    out << text << '\n';
+  }
+  return dir / "edited.bvh";
+}
+
+TEST(FeaturesDanceTool, RefusesFeaturesThatOverflowAndNamesTheDance) {
+  // Issue 16, defect 5: a root X of 1e308 (a valid double) gave velocities of inf and NaN,
+  // written with exit 0. Line 200 is a frame line; its first value is the root's Xposition.
+  const auto dir = test::output_dir("overflow");
+  const auto bvh = dance_with_value(dir, 200, "1e308");
+  std::string log;
+  const int code = test::run_command(test::tool_path("features").string() + " --dance " + bvh.string() +
+                                         " --kind kinetic --out " + (dir / "x.npy").string(),
+                                     &log);
+  EXPECT_EQ(code, 2) << log;
+  EXPECT_EQ(log.rfind("error: " + bvh.string() + ": kinetic value ", 0), 0u) << log;
+  EXPECT_NE(log.find("too large for float32"), std::string::npos) << log;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.npy"));
+  // The MotionEnc features are root-relative differences: the same dance gives finite ones.
+  EXPECT_EQ(test::run_command(test::tool_path("features").string() + " --dance " + bvh.string() +
+                                  " --kind motion --out " + (dir / "m.npy").string(),
+                              &log),
+            0)
+      << log;
+}
+
+TEST(FeaturesDanceTool, ATooShortDanceIsNamedInTheError) {
+  // Issue 16, defect 11: "error: kinetic features: need at least 3 frames" named no file.
+  const auto dir = test::output_dir("short");
+  std::ifstream in(kDance);
+  std::ofstream out(dir / "two.bvh");
+  std::string text;
+  for (int n = 1; std::getline(in, text) && n <= 161; ++n) out << (n == 158 ? "Frames: 2" : text) << '\n';
+  out.close();
+  std::string log;
+  const int code = test::run_command(test::tool_path("features").string() + " --dance " + (dir / "two.bvh").string() +
+                                         " --kind kinetic --out " + (dir / "x.npy").string(),
+                                     &log);
+  EXPECT_EQ(code, 2) << log;
+  EXPECT_EQ(log, "error: " + (dir / "two.bvh").string() + ": kinetic features: need at least 3 frames\n");
 }
 
 TEST(FeaturesDanceTool, ReportsAMissingDanceWithItsPath) {

@@ -120,5 +120,52 @@ TEST(InspectTool, ReportsMalformedInputAndExitsWith2) {
       << output;
 }
 
+TEST(InspectTool, AMissingFileIsNamedNotAPlaceholder) {
+  // Issue 16, defect 11: CLI11's check printed "error: FILE: File does not exist: …".
+  int status = -1;
+  const std::string output = inspect({"/nonexistent/dance.bvh"}, &status);
+  EXPECT_EQ(status, 2);
+  EXPECT_EQ(output.rfind("error: /nonexistent/dance.bvh: cannot open", 0), 0u) << output;
+  EXPECT_EQ(inspect({}, &status).rfind("error: give the BVH file", 0), 0u);
+  EXPECT_EQ(status, 2);
+}
+
+// A chain of `depth` joints, each the child of the one before, with one frame.
+fs::path deep_chain(const fs::path& dir, int depth) {
+  std::string text = "HIERARCHY\nROOT J0\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Yrotation Xrotation\n";
+  for (int j = 1; j < depth; ++j) text += "JOINT J" + std::to_string(j) + "\n{\nOFFSET 0 1 0\nCHANNELS 0\n";
+  text += "End Site\n{\nOFFSET 0 1 0\n}\n";
+  for (int j = 0; j < depth; ++j) text += "}\n";
+  text += "MOTION\nFrames: 1\nFrame Time: 0.04\n0 0 0\n";
+  const fs::path path = dir / "deep.bvh";
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(InspectTool, ADeepHierarchyPrintsInLinearSize) {
+  // Issue 16, defect 12: two spaces per level and a name column as wide as the deepest name made
+  // a 100,000-level chain print ~20 GB in 55 s. 5,000 levels printed 50 MB; now ~100 bytes a joint.
+  const int depth = 5000;
+  int status = -1;
+  const std::string output = inspect({deep_chain(test::output_dir("deep"), depth).string()}, &status);
+  ASSERT_EQ(status, 0) << output.substr(0, 400);
+  EXPECT_LT(output.size(), static_cast<std::size_t>(depth) * 100);
+  // Past 16 levels the indentation stops and the depth is written instead; J4999 has no channels.
+  EXPECT_NE(output.find("\n4999  " + std::string(32, ' ') + "[depth 4999] J4999    (End Site)\n"), std::string::npos)
+      << output.substr(output.size() - 400);
+  EXPECT_NE(output.find("\n   3        J3"), std::string::npos) << output.substr(0, 800);
+}
+
+TEST(InspectTool, JsonStaysValidWithAJointNameThatIsNotUtf8) {
+  // Issue 16, defect 3: a Latin-1 joint name ("Tête") stopped --json with a JSON type error.
+  const fs::path path = test::output_dir("latin1") / "latin1.bvh";
+  std::ofstream(path) << "HIERARCHY\nROOT T\xeate\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Yrotation Xrotation\n"
+                         "End Site\n{\nOFFSET 0 1 0\n}\n}\nMOTION\nFrames: 1\nFrame Time: 0.04\n1 2 3\n";
+  int status = -1;
+  const std::string output = inspect({"--json", path.string()}, &status);
+  ASSERT_EQ(status, 0) << output;
+  EXPECT_EQ(nlohmann::json::parse(output)["joints"][0]["name"], "T\\xEAte");
+}
+
 }  // namespace
 }  // namespace dancepro::motion

@@ -9,6 +9,7 @@
 #include "dancepro/io/error.hpp"
 #include "dancepro/nn/enhance_net.hpp"
 #include "dancepro/nn/losses.hpp"
+#include "support/float_tolerance.hpp"
 
 namespace dancepro::data {
 namespace {
@@ -38,9 +39,12 @@ TEST(Alignment, GroundTruthColumnsSumToOneAndAverageToTheIndex) {
   const auto gt = wavy_gt(300, 1);
   const auto w = gt_alignment(gt);
   const auto m = dense(w, 300).to(torch::kFloat64);
-  EXPECT_TRUE(torch::allclose(m.sum(0), torch::ones({300}, torch::kFloat64), 0, 1e-6));
+  // Tolerances: a column's two weights ceil(g) − g and g − floor(g) are exact in float64 and
+  // rounded once to float32, u of each; summed in float64 they total 1 within u. Their mean
+  // row floor(g)·w₁ + ceil(g)·w₂ is g exactly, and the roundings move it by u·g ≤ u·299.
+  EXPECT_TRUE(torch::allclose(m.sum(0), torch::ones({300}, torch::kFloat64), 0, test::rounding_bound(1.0, {1})));
   const auto expectation = (m * torch::arange(300, torch::kFloat64).unsqueeze(1)).sum(0);
-  for (int j = 0; j < 300; ++j) EXPECT_NEAR(expectation[j].item<double>(), gt[j], 1e-5);
+  for (int j = 0; j < 300; ++j) EXPECT_NEAR(expectation[j].item<double>(), gt[j], test::rounding_bound(gt[j], {1}));
 }
 
 TEST(Alignment, RejectsAnIndexOutsideTheDance) {
@@ -55,7 +59,10 @@ TEST(Alignment, PooledFromEntriesEqualsPoolingTheDenseMatrix) {
   std::vector<float> pooled(33 * 33, 0.0f);
   add_pooled_alignment(w, total, 8, false, pooled);
   const auto got = torch::from_blob(pooled.data(), {33, 33}, torch::kFloat32);
-  EXPECT_TRUE(torch::allclose(got, expected, 1e-6, 1e-6)) << (got - expected).abs().max().item<float>();
+  // Tolerance: a pooled cell sums at most 8 × 8 positive weights (8 columns of total 1 each,
+  // scaled by 1/8 exactly), so at most 1, in two orders in float32.
+  EXPECT_TRUE(torch::allclose(got, expected, 0, test::reordering_bound(1.0, {64})))
+      << (got - expected).abs().max().item<float>();
 }
 
 TEST(Alignment, IdentityPaddingMatchesTheDenseIdentity) {
@@ -66,7 +73,9 @@ TEST(Alignment, IdentityPaddingMatchesTheDenseIdentity) {
   const auto expected = nn::pool_alignment(m.unsqueeze(0), std::vector<int>{2, 2, 2})[0];
   std::vector<float> pooled(16 * 16, 0.0f);
   add_pooled_alignment(w, total, 8, true, pooled);
-  EXPECT_TRUE(torch::allclose(torch::from_blob(pooled.data(), {16, 16}, torch::kFloat32), expected, 1e-6, 1e-6));
+  // Tolerance: as above, a cell sums at most 64 positive weights of total ≤ 1.
+  EXPECT_TRUE(torch::allclose(torch::from_blob(pooled.data(), {16, 16}, torch::kFloat32), expected, 0,
+                              test::reordering_bound(1.0, {64})));
 }
 
 TEST(Alignment, AnchorsEqualTheDenseArgmax) {
@@ -82,8 +91,9 @@ TEST(Alignment, PathAlignmentIsTheColumnNormalisedPathMatrix) {
   const auto w = path_alignment(path, 6);
   const auto expected = align::path_matrix(path, 6, 6, align::PathMatrix::ColumnNormalised);
   const auto m = dense(w, 6);
+  // Exact on any CPU: both are the one float division 1 / count.
   for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) EXPECT_FLOAT_EQ(m[i][j].item<float>(), expected(i, j));
+    for (int j = 0; j < 6; ++j) EXPECT_EQ(m[i][j].item<float>(), expected(i, j));
 }
 
 TEST(Alignment, CropKeepsColumnsStochasticByMovingRowsToTheEdge) {
@@ -92,7 +102,9 @@ TEST(Alignment, CropKeepsColumnsStochasticByMovingRowsToTheEdge) {
   const auto w = crop_alignment(gt_alignment(gt), window);
   EXPECT_EQ(w.frames, 200);
   const auto m = dense(w, 200);
-  EXPECT_TRUE(torch::allclose(m.sum(0), torch::ones({200}), 0, 1e-5));
+  // Tolerance: a cropped column holds its two rounded weights (u of 1), added into one cell
+  // where the crop moves both rows to the edge, and summed with zeros: 3 roundings at 1.
+  EXPECT_TRUE(torch::allclose(m.sum(0), torch::ones({200}), 0, test::rounding_bound(1.0, {3})));
   for (const auto& e : w.entries) {
     EXPECT_GE(e.row, 0);
     EXPECT_LT(e.row, 200);
@@ -102,7 +114,9 @@ TEST(Alignment, CropKeepsColumnsStochasticByMovingRowsToTheEdge) {
     const double g = gt[window.start + j] - window.start;
     if (g < 0 || g > 199) continue;
     const double mean = (m.select(1, j) * torch::arange(200, torch::kFloat32)).sum().item<double>();
-    EXPECT_NEAR(mean, g, 1e-3) << "column " << j;
+    // Tolerance: the weights' rounding (u·g), the two products' and their float32 sum (zeros
+    // add exactly): 4 roundings at g ≤ 199.
+    EXPECT_NEAR(mean, g, test::rounding_bound(std::max(g, 1.0), {4})) << "column " << j;
   }
 }
 

@@ -4,10 +4,12 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 
 #include "dancepro/data/dance_set.hpp"
 #include "dancepro/io/error.hpp"
 #include "synthetic_dances.hpp"
+#include "support/float_tolerance.hpp"
 
 namespace dancepro::data {
 namespace {
@@ -27,7 +29,11 @@ TEST(AmateurRecipe, GroundTruthInvertsTheWarp) {
     const int a = static_cast<int>(std::floor(t));
     const int b = std::min(a + 1, frames - 1);
     const double back = warp[a] + (t - a) * (warp[b] - warp[a]);
-    EXPECT_NEAR(back, j, 1e-9) << "music frame " << j;
+    // Tolerance: gt and warp are each one piecewise-linear evaluation (a division, a product,
+    // two sums) in float64 at frame numbers < 700, and so is `back`; an error in gt reaches
+    // `back` through the warp's slope, which the recipe's shifts (≤ 0.4 of a key interval) keep
+    // below 1.8, and the gt's slope below 1 / 0.2 = 5: 16 roundings at 700, times 1.8 · 5.
+    EXPECT_NEAR(back, j, 1.8 * 5 * test::rounding_bound(frames, {16}, test::kFloat64Roundoff)) << "music frame " << j;
   }
   EXPECT_EQ(gt.front(), 0.0);
   EXPECT_EQ(gt.back(), frames - 1.0);
@@ -37,7 +43,8 @@ TEST(AmateurRecipe, KeysLandWhereTheyWereShifted) {
   const int frames = 900;
   const AmateurRecipe r = synthetic::recipe(frames, 11);
   const auto warp = warp_of(r, frames);
-  // Amateur frame k_n shows professional frame k'_n (DESIGN §5.3 step 7).
+  // Amateur frame k_n shows professional frame k'_n (DESIGN §5.3 step 7). Within 4 ulps: at a
+  // key the polyline's weight is 0 or 1 (an exact division), so one product and sum at most.
   for (std::size_t n = 0; n < r.keys.size(); ++n) EXPECT_DOUBLE_EQ(warp[r.keys[n]], r.shifted_keys[n]);
 }
 
@@ -48,8 +55,11 @@ TEST(AmateurRecipe, UnitWeightsAndNoShiftsGiveTheProfessionalBack) {
   std::fill(r.weights.begin(), r.weights.end(), 1.0f);
   AmateurCopy copy;
   resynthesise_amateur(pro, r, copy);
+  // Tolerance: with weight 1 the blend is d itself, renormalised in float32 (a 3-term norm, a
+  // root, a division: ≤ 6 roundings of a unit vector's component, the synthetic directions'
+  // own distance from unit length included).
   for (std::size_t i = 0; i < pro.directions.size(); ++i)
-    ASSERT_NEAR(copy.directions[i], pro.directions[i], 1e-6f) << "entry " << i;
+    ASSERT_NEAR(copy.directions[i], pro.directions[i], test::rounding_bound(1.0, {6})) << "entry " << i;
   EXPECT_EQ(copy.root_positions, pro.root_positions);
   for (int j = 0; j < 400; ++j) EXPECT_DOUBLE_EQ(copy.gt_index[j], j);
 }
@@ -61,6 +71,7 @@ TEST(AmateurRecipe, ZeroWeightTurnsABoneToItsPull) {
   std::fill(r.weights.begin(), r.weights.end(), 0.0f);
   AmateurCopy copy;
   resynthesise_amateur(pro, r, copy);
+  // Exact in fact: weight 0 gives 1·pull, a unit axis vector whose norm is exactly 1.
   for (int t = 0; t < 300; t += 37) {
     EXPECT_TRUE(direction(copy.directions, t, 2).isApprox(Eigen::Vector3f(0, -1, 0), 1e-6f));  // shin
     EXPECT_TRUE(direction(copy.directions, t, 9).isApprox(Eigen::Vector3f(0, 1, 0), 1e-6f));   // spine1
@@ -78,8 +89,11 @@ TEST(AmateurRecipe, BlendKeepsDirectionsUnitAndWeightsAboveOnePushAway) {
   const Eigen::Vector3f down(0, -1, 0);
   for (int t = 0; t < 300; ++t) {
     const Eigen::Vector3f before = direction(pro.directions, t, 14), after = direction(copy.directions, t, 14);
-    EXPECT_NEAR(after.norm(), 1.0f, 1e-5f);
-    EXPECT_LE(after.dot(down), before.dot(down) + 1e-5f) << "frame " << t;  // forearm lifted
+    // Tolerance: the blend's normalisation and the test's norm or dot products each round a
+    // few times at magnitude 1 (3-term sums, a root, a division): 8 roundings in all.
+    const float tolerance = static_cast<float>(test::rounding_bound(1.0, {8}));
+    EXPECT_NEAR(after.norm(), 1.0f, tolerance);
+    EXPECT_LE(after.dot(down), before.dot(down) + tolerance) << "frame " << t;  // forearm lifted
   }
 }
 
@@ -99,9 +113,17 @@ TEST(AmateurRecipe, WarpedFramesInterpolateBetweenNeighbours) {
     const auto angle = [](const Eigen::Vector3f& x, const Eigen::Vector3f& y) {
       return std::atan2(x.cross(y).norm(), x.dot(y));
     };
-    EXPECT_NEAR(angle(da, d) + angle(d, db), angle(da, db), 1e-4f);
+    // Tolerance: each float32 angle rounds its dot and cross products and norm (≤ 8 roundings
+    // at 1) and atan2 (an ulp of ≤ π); d comes from slerp's sines, quotients and sum (≤ 8
+    // roundings of a unit vector), which moves the two angles that involve it.
+    EXPECT_NEAR(angle(da, d) + angle(d, db), angle(da, db),
+                3 * test::rounding_bound(std::numbers::pi, {8}) + 2 * test::rounding_bound(std::sqrt(3.0), {8}));
     const float w = static_cast<float>(warp[t] - a);
-    EXPECT_NEAR(copy.root_positions[3 * t], pro.root_positions[3 * a] + w * (pro.root_positions[3 * b] - pro.root_positions[3 * a]), 1e-4f);
+    // Tolerance: both sides interpolate two float32 root positions (a difference, a product, a
+    // sum) at the magnitude of the larger.
+    const double root = std::max(std::abs(pro.root_positions[3 * a]), std::abs(pro.root_positions[3 * b]));
+    EXPECT_NEAR(copy.root_positions[3 * t], pro.root_positions[3 * a] + w * (pro.root_positions[3 * b] - pro.root_positions[3 * a]),
+                test::reordering_bound(root, {3}));
   }
 }
 

@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "amateur_val_set.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/npy.hpp"
+#include "support/float_tolerance.hpp"
 #include "support/test_paths.hpp"
 
 namespace dancepro::data {
@@ -42,10 +45,15 @@ TEST(AugmentOutput, ReadsEveryCopyWithItsProfessionalAndSong) {
 
 TEST(AugmentOutput, ProfessionalDirectionsAreUnitAndLengthsAreTheSkeletons) {
   const ProfessionalDance& p = amateur_val_set().professionals[0];
+  // Tolerance: a direction normalised and rounded to float32 (≤ 3 roundings of a unit vector's
+  // components), then the test's 3-term norm: 6 roundings at 1.
   for (std::size_t v = 0; v < p.directions.size(); v += 3)
-    ASSERT_NEAR(std::hypot(p.directions[v], p.directions[v + 1], p.directions[v + 2]), 1.0f, 1e-5f);
-  EXPECT_NEAR(p.bone_lengths[2], 7.3389f, 1e-4f);  // shin, DESIGN §5.1 table
-  EXPECT_NEAR(p.bone_lengths[15], 0.75f, 1e-6f);   // left hand
+    ASSERT_NEAR(std::hypot(p.directions[v], p.directions[v + 1], p.directions[v + 2]), 1.0f,
+                test::rounding_bound(1.0, {6}));
+  // Tolerances: the table gives 4 decimals (±0.5e-4), and a length is a 3-term norm of the
+  // file's offsets rounded to float32 (4 roundings); the hand's offset 0.75 is exact in binary.
+  EXPECT_NEAR(p.bone_lengths[2], 7.3389f, 0.5e-4 + test::rounding_bound(7.3389, {4}));  // shin, DESIGN §5.1 table
+  EXPECT_NEAR(p.bone_lengths[15], 0.75f, test::rounding_bound(0.75, {4}));              // left hand
 }
 
 // The untouched input's PoseError from the directions read here is DESIGN §6.7's reference
@@ -55,6 +63,8 @@ TEST(AugmentOutput, UntouchedInputHasTheReferencePoseError) {
   double sum = 0;
   for (const auto& a : set.amateurs)
     sum += pose_error_between(a.directions, set.professionals[a.professional].directions, set.professionals[a.professional]);
+  // Tolerance: the reference is printed to 3 decimals (±0.0005); float32 FK moves the mean by
+  // about 1e-6 of it, far inside that.
   EXPECT_NEAR(sum / 80.0, 3.315, 0.0005);
 }
 
@@ -72,10 +82,22 @@ TEST(AugmentOutput, CopiesRemadeFromTheirRecipesStayCloseToTheAuthors) {
     // The same ground truth, up to the manifest's 6-decimal shifts — and the authors' floor of the
     // last value, which moves it by one frame in three items.
     const std::size_t last = a.gt_index.size() - 1;
-    for (std::size_t j = 0; j < last; ++j) ASSERT_NEAR(again.gt_index[j], a.gt_index[j], 1e-4) << a.name << " frame " << j;
+    // Tolerance: each shifted key is k + a shift rounded to 6 decimals (±0.5e-6); the ground
+    // truth at x between two knots moves by at most the inverse slope of that segment per knot
+    // moved, so by 2 · 0.5e-6 · the largest inverse slope, plus float64 rounding at the frame
+    // numbers.
+    double steepest = 0;
+    for (std::size_t n = 0; n + 1 < a.recipe->keys.size(); ++n)
+      steepest = std::max(steepest, (a.recipe->keys[n + 1] - a.recipe->keys[n]) /
+                                        (a.recipe->shifted_keys[n + 1] - a.recipe->shifted_keys[n]));
+    const double tolerance = 2 * 0.5e-6 * steepest + test::rounding_bound(static_cast<double>(last), {16}, test::kFloat64Roundoff);
+    for (std::size_t j = 0; j < last; ++j) ASSERT_NEAR(again.gt_index[j], a.gt_index[j], tolerance) << a.name << " frame " << j;
     EXPECT_LE(std::abs(again.gt_index[last] - a.gt_index[last]), 1.0) << a.name;
   }
-  EXPECT_LT(remade, 0.05);  // measured 0.045
+  // Modelling bounds, not rounding ones: a copy made again differs from the authors' by the IK
+  // the recipe leaves out (0.045 skeleton units here); float32 rounding moves these sums by
+  // about 1e-6 of them, so they hold on any CPU.
+  EXPECT_LT(remade, 0.05);
   EXPECT_LT(remade, 0.02 * untouched);
 }
 

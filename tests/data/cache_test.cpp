@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "dancepro/data/training_set.hpp"
 #include "dancepro/io/error.hpp"
+#include "support/float_tolerance.hpp"
 #include "support/test_paths.hpp"
 #include "amateur_val_set.hpp"
 #include "synthetic_dances.hpp"
@@ -32,6 +34,22 @@ double max_angle_degrees(const std::vector<float>& a, const std::vector<float>& 
   return worst;
 }
 
+// Tolerance for a root track stored as float16 steps with error feedback (cache.cpp): every
+// position is within half a float16 rounding of the largest step (relative 2^-11), plus the
+// float32 rounding of the reconstruction and of the test's difference at the positions' size.
+double root_tolerance(const std::vector<float>& root) {
+  double step = 0, size = 0;
+  for (std::size_t i = 0; i < root.size(); ++i) {
+    size = std::max(size, static_cast<double>(std::abs(root[i])));
+    if (i >= 3) step = std::max(step, static_cast<double>(std::abs(root[i] - root[i - 3])));
+  }
+  return step * 0x1p-11 + test::rounding_bound(size, {3});
+}
+
+// The largest angle of an 8-bit octahedral code, with margin for float32 rounding (~1e-5°):
+// a property of the encoding and of these directions, not of a CPU (octahedral_test.cpp).
+constexpr double kEightBitAngleDegrees = 0.65;
+
 float max_difference(const std::vector<float>& a, const std::vector<float>& b) {
   float worst = 0;
   for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
@@ -51,8 +69,8 @@ TEST(Cache, StoredCopiesComeBackWithinTheQuantisation) {
     EXPECT_EQ(q.song, p.song);
     EXPECT_EQ(q.frames, p.frames);
     EXPECT_EQ(q.bone_lengths, p.bone_lengths);
-    EXPECT_LT(max_angle_degrees(q.directions, p.directions), 0.65);
-    EXPECT_LT(max_difference(q.root_positions, p.root_positions), 2e-3f);
+    EXPECT_LT(max_angle_degrees(q.directions, p.directions), kEightBitAngleDegrees);
+    EXPECT_LT(max_difference(q.root_positions, p.root_positions), root_tolerance(p.root_positions));
   }
   for (std::size_t i = 0; i < 4; ++i) {
     const auto &a = set.amateurs[i], &b = back.amateurs[i];
@@ -61,8 +79,8 @@ TEST(Cache, StoredCopiesComeBackWithinTheQuantisation) {
     EXPECT_EQ(b.copy, a.copy);
     EXPECT_EQ(b.gt_index, a.gt_index);  // float64, exact
     EXPECT_FALSE(b.recipe.has_value());
-    EXPECT_LT(max_angle_degrees(b.directions, a.directions), 0.65);
-    EXPECT_LT(max_difference(b.root_positions, a.root_positions), 2e-3f);
+    EXPECT_LT(max_angle_degrees(b.directions, a.directions), kEightBitAngleDegrees);
+    EXPECT_LT(max_difference(b.root_positions, a.root_positions), root_tolerance(a.root_positions));
   }
 }
 
@@ -73,8 +91,10 @@ TEST(Cache, RootStepsDoNotDriftAlongALongDance) {
   const auto path = test::output_dir("cache_drift") / "set.safetensors";
   write_cache(path, set);
   const auto back = read_cache(path).professionals[0].root_positions;
-  // float16 steps of ~0.011 round by ≤ 4e-6; with error feedback that is also the final error.
-  EXPECT_LT(std::abs(back[3 * 2877] - root[3 * 2877]), 1e-4f);
+  // float16 steps of ~0.011 round by ≤ 4e-6; with error feedback that is also the final error
+  // (root_tolerance: that, plus float32 rounding at 80 + 0.011 · 2877 ≈ 112). Without the
+  // feedback the 2,877 roundings would add up to ~1e-2.
+  EXPECT_LT(std::abs(back[3 * 2877] - root[3 * 2877]), root_tolerance(root));
 }
 
 TEST(Cache, RecipeCopiesAreMadeAgainOnLoad) {
@@ -93,7 +113,10 @@ TEST(Cache, RecipeCopiesAreMadeAgainOnLoad) {
     EXPECT_EQ(b.recipe->weights, a.recipe->weights);
     EXPECT_EQ(b.recipe->pull, a.recipe->pull);
     EXPECT_EQ(b.gt_index, a.gt_index);
-    // Made from the 16-bit professional: as close as that.
+    // Made from the 16-bit professional: as close as that. A 16-bit code is within 3h/√2 =
+    // 0.0037° (octahedral_test.cpp); the blend v = S·d + (1 − S)·u turns an angle error by
+    // S / |v|, which for the synthetic weights S ∈ [0.3, 2.3] and unit d, u is at most 2.3
+    // (|v| ≥ |2S − 1|, and ≥ 0.4 at S = 0.3): 0.0085° < 0.01°.
     EXPECT_LT(max_angle_degrees(b.directions, a.directions), 0.01);
   }
 }
@@ -108,7 +131,10 @@ TEST(Cache, SongFeaturesKeepTheirRangeToAQuantisationStep) {
   EXPECT_EQ(b.song, a.song);
   ASSERT_EQ(b.values.size(), a.values.size());
   const auto [lo, hi] = std::minmax_element(a.values.begin(), a.values.end());
-  EXPECT_LE(max_difference(a.values, b.values), (*hi - *lo) / 510.0f * 1.001f);
+  // Tolerance: uint8 codes over [lo, hi] round to half of (hi − lo) / 255, plus the float32
+  // rounding of the code's scale and offset (3 roundings at max(|lo|, |hi|)).
+  EXPECT_LE(max_difference(a.values, b.values),
+            (*hi - *lo) / 510.0 + test::rounding_bound(std::max(std::abs(*lo), std::abs(*hi)), {3}));
 }
 
 TEST(Cache, SummaryCountsWhatIsInside) {
@@ -148,8 +174,11 @@ TEST(Cache, EightBitDirectionsCostAThirtiethOfAUnitOfPoseError) {
     for (std::size_t i = 0; i < set.professionals.size(); ++i)
       error += testing_data::pose_error_between(back.professionals[i].directions, set.professionals[i].directions,
                                                 set.professionals[i]) / static_cast<double>(set.professionals.size());
-    if (bits == 8) EXPECT_LT(error, 0.035);   // measured 0.030
-    else EXPECT_LT(error, 0.0005);            // measured 0.0001
+    // Modelling bounds (DESIGN §3.2), not rounding ones: what the quantisation costs on these
+    // 20 dances, 0.030 and 0.0001 skeleton units; float32 FK moves them by ~1e-6 of PoseError
+    // (3.315), so the margins hold on any CPU.
+    if (bits == 8) EXPECT_LT(error, 0.035);
+    else EXPECT_LT(error, 0.0005);
   }
 }
 

@@ -38,7 +38,12 @@ ErrorStats round_trip_errors(int bits) {
   return s;
 }
 
-// The bounds are the ones measured over 10^6 directions (header comment) with a small margin.
+// Quantisation bounds, not rounding ones. With b bits the square's grid step is
+// h = 1 / (2^(b−1) − 1); the nearest of four corners is within h/√2 of the point; the map to the
+// octahedron stretches a step by ≤ √3 and the normalisation (|v| ≥ 1/√3) by ≤ √3 more, so the
+// angle is at most 3h/√2: 0.96° at 8 bits, 0.0037° at 16. The limits below are what these
+// 200,000 directions (a fixed seed) reach over 10^6 directions (header comment), with a margin
+// far above float32 rounding (~1e-5°): a property of the encoder and the data, not of a CPU.
 TEST(Octahedral, EightBitCodesStayWithinTwoThirdsOfADegree) {
   const ErrorStats s = round_trip_errors(8);
   EXPECT_LT(s.max, 0.65);
@@ -53,6 +58,8 @@ TEST(Octahedral, SixteenBitCodesStayWithinThreeThousandthsOfADegree) {
 
 TEST(Octahedral, EachExtraBitHalvesTheError) {
   const double e10 = round_trip_errors(10).mean, e12 = round_trip_errors(12).mean;
+  // Two more bits quarter the grid step h and so the mean error: 4, within 10% of the sampling
+  // spread of 200,000 directions and of the grid's edge effects.
   EXPECT_NEAR(e10 / e12, 4.0, 0.4);
 }
 
@@ -62,6 +69,8 @@ TEST(Octahedral, AxesAndTheirOppositesAreExact) {
       for (const float sign : {1.0f, -1.0f}) {
         Eigen::Vector3f d = Eigen::Vector3f::Zero();
         d[axis] = sign;
+        // Tolerance: an axis is a corner of the grid, coded exactly; decoding normalises in
+        // float32 (a few roundings of 1, ~1e-7 rad = 6e-6°).
         EXPECT_LT(angle_degrees(decode_octahedral(encode_octahedral(d, bits), bits), d), 1e-5)
             << "bits " << bits << " axis " << axis << " sign " << sign;
       }
@@ -99,6 +108,8 @@ TEST(Octahedral, SearchingTheFourCornersBeatsRoundingEachAxis) {
                                   static_cast<std::int16_t>(std::lround(p.y() * scale))};
     const double e_search = angle_degrees(decode_octahedral(encode_octahedral(u, bits), bits), u);
     const double e_round = angle_degrees(decode_octahedral(naive, bits), u);
+    // The search picks the best of the four corners, the rounded one among them: the same
+    // decoded angle at worst (1e-9° covers the double atan2 of two equal codes).
     EXPECT_LE(e_search, e_round + 1e-9);
     searched += e_search;
     rounded += e_round;

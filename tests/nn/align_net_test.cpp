@@ -4,6 +4,7 @@
 
 #include "authors_reference.hpp"
 #include "dancepro/io/error.hpp"
+#include "support/float_tolerance.hpp"
 
 namespace dancepro::nn {
 namespace {
@@ -61,8 +62,25 @@ TEST(AlignNet, RealOutputsDoNotDependOnThePaddedLength) {
     return net(F::pad(motion, pad), F::pad(music, pad), testing::padding_from_lengths({T}, total));
   };
   const AlignLatents shortest = run(T + 48), longer = run(256);
-  EXPECT_LT((shortest.motion.slice(2, 0, T) - longer.motion.slice(2, 0, T)).abs().max().item<double>(), 1e-5);
-  EXPECT_LT((shortest.music.slice(2, 0, T) - longer.music.slice(2, 0, T)).abs().max().item<double>(), 1e-5);
+  // Exact in exact arithmetic; in float32 oneDNN picks its convolution and matmul kernels by
+  // shape and CPU, so the two lengths may sum in different orders (issue 16: 1.03e-5 on an AMD
+  // EPYC against a hand-picked 1e-5). Tolerance: two orders of the chain of reductions each
+  // output passes through, at the magnitude of the LayerNorm-sized outputs — three convs of
+  // 126·32, 126·32 and 128·32 terms (the motion tower; the music tower's are shorter), then per
+  // Transformer layer the 128-wide projections and norms (in-proj, out-proj, two FF, two
+  // LayerNorms of two sums each) and the ≤ 2δ = 100-key softmax and context sums, with 32-wide
+  // scores. A padding leak would change outputs by their own magnitude, ~500 times more.
+  const auto tolerance = [](const torch::Tensor& out) {
+    const double per_layer[] = {128, 128, 128, 128, 128, 128, 128, 128, 32, 100, 100};
+    double transformer = 0;
+    for (const double n : per_layer) transformer += n;
+    return test::reordering_bound(out.abs().max().item<double>(),
+                                  {126 * 32, 126 * 32, 128 * 32, transformer, transformer});
+  };
+  EXPECT_LT((shortest.motion.slice(2, 0, T) - longer.motion.slice(2, 0, T)).abs().max().item<double>(),
+            tolerance(longer.motion.slice(2, 0, T)));
+  EXPECT_LT((shortest.music.slice(2, 0, T) - longer.music.slice(2, 0, T)).abs().max().item<double>(),
+            tolerance(longer.music.slice(2, 0, T)));
 }
 
 TEST(AlignNet, BackpropagatesIntoEveryParameter) {
@@ -84,7 +102,11 @@ TEST(AlignNet, RunsOnCudaAsOnTheCpu) {
   const AlignLatents cpu = net(motion, music, padding);
   net->to(torch::kCUDA);
   const AlignLatents gpu = net(motion.cuda(), music.cuda(), padding.cuda());
-  // TF32 convolutions on the GPU round to about 1e-3 of the LayerNorm-sized outputs.
+  // Tolerance: TF32 rounds the inputs of each GPU matmul and convolution to 11 significant bits
+  // (u = 2^-11), 2u ≈ 1e-3 relative per product, and sums in float32 (whose share is smaller).
+  // Through the three convs and two Transformer layers of the first-order model
+  // (support/float_tolerance.hpp) that is 5 · 1e-3 of the LayerNorm-sized outputs (|y| ≤ 4):
+  // 2e-2.
   EXPECT_LT((gpu.motion.cpu() - cpu.motion).abs().max().item<double>(), 2e-2);
   EXPECT_LT((gpu.music.cpu() - cpu.music).abs().max().item<double>(), 2e-2);
   net->train();

@@ -43,10 +43,10 @@ TEST(AttentionBand, PooledBandEqualsTheAuthorsPooledDenseMask) {
   const AttentionBand band = pooled_band(full_resolution_band(AttentionConfig{}), kDanceEncStrides);
   const torch::Tensor mask = testing::authors_latent_mask(64);
   const auto m = mask.accessor<float, 2>();
+  // Exact on any CPU: each pooling level averages four values and doubles them, so the entries
+  // stay multiples of 1e5 / 2^3 = 12,500 below 2^24, which float32 holds exactly.
   for (int i = 0; i < 64; ++i)
-    for (int j = 0; j < 64; ++j)
-      ASSERT_NEAR(m[i][j], value_at(band, j - i), 1e-6 * std::abs(value_at(band, j - i)))
-          << i << ", " << j;
+    for (int j = 0; j < 64; ++j) ASSERT_EQ(m[i][j], value_at(band, j - i)) << i << ", " << j;
 }
 
 TEST(AttentionBand, PooledBandHasTheValuesOfDesign) {

@@ -6,6 +6,7 @@
 #include "authors_reference.hpp"
 #include "dancepro/motion/bvh.hpp"
 #include "dancepro/motion/forward_kinematics.hpp"
+#include "support/float_tolerance.hpp"
 #include "support/test_paths.hpp"
 
 namespace dancepro::nn {
@@ -22,7 +23,9 @@ TEST(PositionsFromDirections, ChainsNormalisedDirectionsScaledByBoneLength) {
   const torch::Tensor positions = positions_from_directions(directions, lengths, kParents);
   const torch::Tensor expected =
       torch::tensor({1.5f, 0.0f, 0.0f, 1.5f, 2.0f, 0.0f, 0.0f, 0.0f, -4.0f}).view({1, 9, 1});
-  EXPECT_TRUE(torch::allclose(positions, expected));
+  // Exact on any CPU: axis-aligned directions normalise to ±1 exactly (√4, √0.25, √9), and the
+  // chain adds multiples of small binary fractions.
+  EXPECT_TRUE(torch::equal(positions, expected));
 }
 
 TEST(PositionsFromDirections, TakesBoneLengthsPerBatchItem) {
@@ -30,8 +33,9 @@ TEST(PositionsFromDirections, TakesBoneLengthsPerBatchItem) {
   const torch::Tensor lengths = torch::tensor({2.0f, 5.0f}).view({2, 1});
   const std::vector<int> parents{-1, 0};
   const torch::Tensor positions = positions_from_directions(directions, lengths, parents);
-  EXPECT_FLOAT_EQ(positions[0][0][0].item<float>(), 2.0f);
-  EXPECT_FLOAT_EQ(positions[1][0][0].item<float>(), 5.0f);
+  // Exact on any CPU: a unit direction times an integer length.
+  EXPECT_EQ(positions[0][0][0].item<float>(), 2.0f);
+  EXPECT_EQ(positions[1][0][0].item<float>(), 5.0f);
 }
 
 TEST(PositionsFromDirections, LeavesAZeroDirectionAtItsParentWithFiniteGradients) {
@@ -76,8 +80,14 @@ TEST(PositionsFromDirections, ReproducesTheRootCentredFkOfARealDance) {
     }
   const torch::Tensor ell = torch::tensor(std::vector<double>(lengths.begin() + 1, lengths.end()));
   const torch::Tensor got = positions_from_directions(directions.to(torch::kFloat32), ell.to(torch::kFloat32));
-  // Float32 over a 5-bone chain of ≈ 20 file units.
-  EXPECT_LT((got.to(torch::kFloat64) - expected).abs().max().item<double>(), 2e-5 * 20);
+  // Tolerance: each bone is a float32 direction (rounded once), normalised (a 3-term sum, a
+  // root, a division) and scaled by its rounded length: about 8 roundings of its length ℓ. A
+  // joint adds the bones of its chain, up to 6 from the root (kCanonicalParents), each addition
+  // rounding at the partial sum, at most 6ℓ. Against the float64 FK, with ℓ the longest bone.
+  const double longest = ell.max().item<double>();
+  const double depth = 6;
+  EXPECT_LT((got.to(torch::kFloat64) - expected).abs().max().item<double>(),
+            depth * test::rounding_bound(longest, {8}) + test::rounding_bound(depth * longest, {depth}));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "authors_reference.hpp"
 #include "dancepro/io/error.hpp"
+#include "support/float_tolerance.hpp"
 
 namespace dancepro::nn {
 namespace {
@@ -34,7 +35,12 @@ TEST(ConvBlock, PadsByReflectionAndActivates) {
       torch::cat({x.slice(2, 1, 4).flip(2), x, x.slice(2, 35, 39).flip(2)}, 2);
   const torch::Tensor expected =
       torch::leaky_relu(torch::conv1d(padded, block->conv->weight, block->conv->bias), 0.2);
-  EXPECT_LT((block(x) - expected).abs().max().item<double>(), 1e-5);
+  // Tolerance: each output sums 12 · 8 products and the bias; Σ|terms| from the absolute values
+  // of the same convolution, for two evaluations that may differ in order.
+  const double terms = torch::conv1d(padded.abs(), block->conv->weight.abs(), block->conv->bias.abs())
+                           .max()
+                           .item<double>();
+  EXPECT_LT((block(x) - expected).abs().max().item<double>(), test::reordering_bound(terms, {12 * 8 + 1}));
 }
 
 TEST(ConvBlock, InstanceNormAddsAnAffinePair) {

@@ -4,6 +4,7 @@
 
 #include "authors_reference.hpp"
 #include "dancepro/io/error.hpp"
+#include "support/float_tolerance.hpp"
 
 namespace dancepro::nn {
 namespace {
@@ -54,7 +55,17 @@ TEST(EnhanceNet, RealOutputsDoNotDependOnThePaddedLength) {
                testing::padding_from_lengths({T}, total));
   };
   const torch::Tensor shortest = run(224), longer = run(320);
-  EXPECT_LT((shortest.slice(2, 0, T) - longer.slice(2, 0, T)).abs().max().item<double>(), 1e-5);
+  // Exact in exact arithmetic; oneDNN picks kernels by shape and CPU, so the two lengths may sum
+  // in different orders. Tolerance: two orders of the reductions each output passes through, at
+  // the outputs' magnitude — the strided convs (60·32, 64·32, 128·32 terms), per Transformer
+  // layer eight 256-wide sums (projections, FF, LayerNorms), 64-wide scores and the 15-key band
+  // (softmax and context), the warp over ≤ 40 latent frames, and the decoder's 256-, 128- and
+  // 64-wide Linears after 2-tap interpolations. A padding leak changes outputs by their magnitude.
+  const double transformer = 8 * 256 + 64 + 15 + 15;
+  const double tolerance = test::reordering_bound(longer.slice(2, 0, T).abs().max().item<double>(),
+                                                  {60 * 32, 64 * 32, 128 * 32, transformer, transformer, 40,
+                                                   2 + 256, 2 + 128, 2 + 64});
+  EXPECT_LT((shortest.slice(2, 0, T) - longer.slice(2, 0, T)).abs().max().item<double>(), tolerance);
 }
 
 TEST(EnhanceNet, RejectsAnAlignmentAtFullResolution) {
@@ -74,7 +85,10 @@ TEST(EnhanceNet, RunsOnCudaAsOnTheCpu) {
   const torch::Tensor cpu = net(directions, alignment, padding);
   net->to(torch::kCUDA);
   const torch::Tensor gpu = net(directions.cuda(), alignment.cuda(), padding.cuda()).cpu();
-  // TF32 convolutions on the GPU round to about 1e-3 of the outputs.
+  // Tolerance: TF32 rounds each GPU matmul's and convolution's inputs to 11 significant bits,
+  // 2u = 2^-10 ≈ 1e-3 relative per product; through the convs, the two Transformer layers, the
+  // warp and the decoder's Linears (about 20 chained reductions, first-order model) that is
+  // 2e-2 of the outputs' magnitude.
   EXPECT_LT((gpu - cpu).abs().max().item<double>(), 2e-2 * cpu.abs().max().item<double>());
 }
 
@@ -82,27 +96,35 @@ TEST(PoolAlignment, KeepsColumnSums) {
   const torch::Tensor w = stage_two_alignment(50, 64);
   const torch::Tensor pooled = pool_alignment(w, kStrides);
   ASSERT_EQ(pooled.sizes(), (std::vector<std::int64_t>{1, 8, 8}));
-  EXPECT_LT((pooled.sum(1) - 1).abs().max().item<double>(), 1e-5);
+  // Tolerance: W's column entries 1/count are rounded once (≤ u of their total, 1); a pooled
+  // column sums 8 · 8 of them (total 8, divided by 8), then the test sums the 8 pooled entries:
+  // 1 + 64 + 8 terms' worth of γ at magnitude 1, in float32.
+  EXPECT_LT((pooled.sum(1) - 1).abs().max().item<double>(), test::rounding_bound(1.0, {1, 64, 8}));
 }
 
 TEST(PoolAlignment, IsTheBlockSumOverTheFactor) {
   const torch::Tensor w = torch::rand({1, 64, 64});
   const torch::Tensor pooled = pool_alignment(w, kStrides);
   const double block = w[0].slice(0, 16, 24).slice(1, 40, 48).sum().item<double>() / 8;
-  EXPECT_NEAR(pooled[0][2][5].item<double>(), block, 1e-5);
+  // Tolerance: both sum the same 64 positive values (≤ 1 each, total ≤ 64, then / 8) in float32,
+  // in orders that may differ.
+  EXPECT_NEAR(pooled[0][2][5].item<double>(), block, test::reordering_bound(64.0 / 8, {64}));
 }
 
 TEST(Warp, IdentityAlignmentReturnsTheInput) {
   const torch::Tensor latent = torch::randn({2, 16, 24});
   const torch::Tensor identity = pool_alignment(torch::eye(192).expand({2, 192, 192}), kStrides);
-  EXPECT_TRUE(torch::allclose(warp(latent, identity), latent));
+  // Exact on any CPU: the pooled identity is 0 and 1 (8 ones / 8), and a sum of one product by 1
+  // and zeros is exact in any order.
+  EXPECT_TRUE(torch::equal(warp(latent, identity), latent));
 }
 
 TEST(Warp, AveragesTheMotionFramesMatchedToAMusicFrame) {
   const torch::Tensor latent = torch::tensor({1.0f, 3.0f, 10.0f}).view({1, 1, 3});
   // Music frame 0 ← motion frames 0 and 1 (a column with two cells, normalised); 1 ← 2; 2 ← 2.
   const torch::Tensor w = torch::tensor({0.5f, 0.0f, 0.0f, 0.5f, 0.0f, 0.0f, 0.0f, 1.0f, 1.0f}).view({1, 3, 3});
-  EXPECT_TRUE(torch::allclose(warp(latent, w), torch::tensor({2.0f, 10.0f, 10.0f}).view({1, 1, 3})));
+  // Exact on any CPU: halves and ones of small integers.
+  EXPECT_TRUE(torch::equal(warp(latent, w), torch::tensor({2.0f, 10.0f, 10.0f}).view({1, 1, 3})));
 }
 
 TEST(Decoder, UpsamplesLinearlyWithoutAlignedCorners) {
@@ -115,7 +137,8 @@ TEST(Decoder, UpsamplesLinearlyWithoutAlignedCorners) {
   }
   // Source positions (t + 0.5)/2 − 0.5 = −0.25, 0.25, 0.75, 1.25, clamped to [0, 1].
   const torch::Tensor out = decoder(torch::tensor({0.0f, 1.0f}).view({1, 1, 2}));
-  EXPECT_TRUE(torch::allclose(out, torch::tensor({0.0f, 0.25f, 0.75f, 1.0f}).view({1, 1, 4})));
+  // Exact on any CPU: interpolation weights 0.25 and 0.75 of 0 and 1, a weight of 1, no bias.
+  EXPECT_TRUE(torch::equal(out, torch::tensor({0.0f, 0.25f, 0.75f, 1.0f}).view({1, 1, 4})));
 }
 
 }  // namespace

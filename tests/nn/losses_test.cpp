@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "authors_reference.hpp"
+#include "support/float_tolerance.hpp"
 
 namespace dancepro::nn {
 namespace {
@@ -39,6 +40,21 @@ double hand_triplet(const std::vector<Point>& motion, const std::vector<Point>& 
   return sum / 4;
 }
 
+// Tolerance for the float32 loss against hand_triplet in double: per frame two distances (the
+// ε shift, two squares, a sum and a root: about 6 roundings each of the distance) and the margin
+// (2 roundings of at most d₊ + d₋ + 1), then the mean over 4 frames (a 4-term sum and a division):
+// the bound at the magnitude Σ_t (d₊ + d₋ + 1), divided by 4 as the loss is.
+double hand_triplet_tolerance(const std::vector<Point>& motion, const std::vector<Point>& music,
+                              const std::vector<int>& anchors) {
+  double magnitude = 0;
+  for (int t = 0; t < 4; ++t) {
+    const Point& a = music[static_cast<std::size_t>(anchors[static_cast<std::size_t>(t)])];
+    magnitude += distance(a, motion[static_cast<std::size_t>(t)]) +
+                 distance(a, motion[static_cast<std::size_t>((t + 2) % 4)]) + 1.0;
+  }
+  return test::rounding_bound(magnitude, {6, 2, 4, 1}) / 4;
+}
+
 const std::vector<Point> kMotion{{0, 0}, {1, 0}, {0, 2}, {3, 3}};
 const std::vector<Point> kMusic{{0, 1}, {2, 0}, {1, 1}, {0, 0}};
 const std::vector<int> kAnchors{1, 1, 3, 0};
@@ -47,7 +63,8 @@ TEST(TripletAlignmentLoss, MatchesAHandComputedCase) {
   at::Generator generator = at::detail::createCPUGenerator(1);
   const torch::Tensor loss = triplet_alignment_loss(latents(kMotion), latents(kMusic),
                                                     torch::tensor({1, 1, 3, 0}).view({1, 4}), generator);
-  EXPECT_NEAR(loss.item<double>(), hand_triplet(kMotion, kMusic, kAnchors), 1e-6);
+  EXPECT_NEAR(loss.item<double>(), hand_triplet(kMotion, kMusic, kAnchors),
+              hand_triplet_tolerance(kMotion, kMusic, kAnchors));
 }
 
 TEST(TripletAlignmentLoss, SumsOverTheBatch) {
@@ -57,8 +74,11 @@ TEST(TripletAlignmentLoss, SumsOverTheBatch) {
   const torch::Tensor loss = triplet_alignment_loss(
       torch::cat({latents(kMotion), latents(motion2)}), torch::cat({latents(kMusic), latents(kMusic)}),
       torch::tensor({1, 1, 3, 0, 0, 2, 2, 3}).view({2, 4}), generator);
+  // The batch's losses are summed (one more rounding at their sum, ≤ 2 · 4).
   EXPECT_NEAR(loss.item<double>(),
-              hand_triplet(kMotion, kMusic, kAnchors) + hand_triplet(motion2, kMusic, anchors2), 1e-6);
+              hand_triplet(kMotion, kMusic, kAnchors) + hand_triplet(motion2, kMusic, anchors2),
+              hand_triplet_tolerance(kMotion, kMusic, kAnchors) + hand_triplet_tolerance(motion2, kMusic, anchors2) +
+                  test::rounding_bound(8, {1}));
 }
 
 TEST(TripletAlignmentLoss, IsDeterministicForASeed) {
@@ -89,6 +109,8 @@ TEST(ReconstructionLoss, AveragesAbsoluteErrorsWithPaddingZeroedAndCounted) {
   const torch::Tensor prediction = torch::tensor({1.0f, -2.0f, 7.0f}).view({1, 1, 3});
   const torch::Tensor target = torch::zeros({1, 1, 3});
   const torch::Tensor loss = reconstruction_loss(prediction, target, testing::padding_from_lengths({2}, 3));
+  // Tolerance: an exact sum of small integers, then one division by 3 or a multiplication by a
+  // rounded 1/3 (2 roundings): within gtest's 4 ulps.
   EXPECT_FLOAT_EQ(loss.item<float>(), 1.0f);  // (1 + 2 + 0) / 3
 }
 
@@ -101,6 +123,8 @@ TEST(VelocityLoss, MatchesAHandComputedCase) {
   const torch::Tensor loss = velocity_loss(prediction, target, torch::tensor({2.0f}),
                                            testing::padding_from_lengths({2}, 3), parents);
   // Step 0: X̂₀ − X̂₁ = (2, −2, 0), X₀ − X₁ = 0; step 1 ends on a padded frame: zeroed.
+  // Tolerance: unit axis directions times 2 and their differences are exact, their sum too; the
+  // mean is one division by 6 or a multiplication by a rounded 1/6: within gtest's 4 ulps.
   EXPECT_FLOAT_EQ(loss.item<float>(), 4.0f / 6.0f);
 }
 

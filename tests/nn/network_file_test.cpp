@@ -33,6 +33,8 @@ TEST(NetworkFile, AlignNetComesBackWithItsConfigAndOutputs) {
   const torch::Tensor motion = torch::rand({1, 126, 64}), music = torch::randn({1, 80, 64});
   const AlignLatents a = net(motion, music, torch::Tensor());
   const AlignLatents b = loaded.net(motion, music, torch::Tensor());
+  // Exact on any CPU: the same weights (float32 stored bit for bit) on the same shapes in one
+  // process pick the same kernels, so the sums run in the same order.
   EXPECT_TRUE(torch::equal(a.motion, b.motion));
   EXPECT_TRUE(torch::equal(a.music, b.music));
 }
@@ -51,6 +53,7 @@ TEST(NetworkFile, EnhanceNetComesBackWithItsOutputs) {
   LoadedEnhanceNet loaded = load_enhance_net(path, torch::kCPU);
   const torch::Tensor x = torch::randn({1, 60, 96});
   const torch::Tensor w = pool_alignment(torch::eye(96).unsqueeze(0), net->strides());
+  // Exact on any CPU: same weights, same shapes, same process (as above).
   EXPECT_TRUE(torch::equal(net(x, w, torch::Tensor()), loaded.net(x, w, torch::Tensor())));
 }
 

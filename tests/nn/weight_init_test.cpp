@@ -12,6 +12,9 @@ TEST(KaimingInit, DrawsNormalWithVarianceTwoOverFanIn) {
   const torch::Tensor bias = torch::ones({128});
   kaiming_init(weight, bias);
   const double expected = std::sqrt(2.0 / (126 * 32));
+  // Tolerances (sampling, not rounding): from n = 128 · 126 · 32 = 516,096 draws the standard
+  // error of the standard deviation is σ/√(2n) = 0.098% of σ and that of the mean σ/√n = 0.14%
+  // of σ; 1% is 10 and 7 of them, so any CPU's normal generator passes unless it is wrong.
   EXPECT_NEAR(weight.std().item<double>(), expected, 0.01 * expected);
   EXPECT_NEAR(weight.mean().item<double>(), 0.0, 0.01 * expected);
   EXPECT_EQ(bias.abs().max().item<double>(), 0.0);

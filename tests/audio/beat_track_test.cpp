@@ -18,12 +18,16 @@ TEST_P(BeatGolden, FromLibrosasEnvelopeTheBeatsAreLibrosas) {
   const auto& exact = c.json["exact"];
   const BeatTrack beats =
       beat_track(test::read_golden_vector(exact["arrays"]["onset"]["file"]), 44100, 735, kExactBeats);
+  // Exact on any CPU: the tempo is a tempogram bin's bpm (tempo_test.cpp) and the beats come
+  // from our compiled dynamic programme on librosa's own envelope.
   EXPECT_DOUBLE_EQ(beats.tempo_bpm, exact["tempo_bpm"].get<double>());
   EXPECT_EQ(beats.beat_frames, test::read_golden_frames(exact["arrays"]["beats"]["file"]));
 }
 
 // The criterion for the whole chain from the decoded file: tempo within 1 bpm, and at
 // least 95% of librosa's beats matched by one of ours within ±1 frame (and no more than 5% extra).
+// A requirement, not a rounding bound: the envelope differs from librosa's within twice the dB
+// parity (onset_test.cpp), which can move a beat by a frame where two frames' scores nearly tie.
 TEST_P(BeatGolden, FromTheSongTheBeatsMatchLibrosaWithinAFrame) {
   DANCEPRO_REQUIRE_DECODER();
   const test::GoldenCase c = test::golden_case(GetParam());

@@ -33,9 +33,11 @@ TEST_P(NormGolden, OfficialPresetMatchesLibrosaWithinTheDbTolerance) {
   const Spectrogram db = test::golden_input_db(c, preset);
   const Spectrogram norm = normalize_clip(db);
   const auto& official = c.json["official"];
-  // 0.01 dB in the normalised units: divided by the clip's dB range (80 dB here).
+  // Tolerance from the dB parity requirement ε = 0.01 dB (decibels_test.cpp): (x − mean)/range
+  // moves by ε for x, ε for the mean and |x − mean|/range ≤ 1 times 2ε for the range (max and
+  // min within ε each): 4ε / range, the clip's range being 80 dB here.
   const double range = official["stats"]["max"].get<double>() - official["stats"]["min"].get<double>();
-  const double tolerance = 0.01 / range;
+  const double tolerance = 4 * 0.01 / range;
   const auto& entry = official["arrays"]["norm"];
   const Spectrogram golden = test::read_golden_matrix(entry["file"]);
   EXPECT_LE((test::select_frames(norm, test::frame_ranges(entry)) - golden).cwiseAbs().maxCoeff(),
@@ -55,6 +57,7 @@ TEST(NormalizeClip, CentresOnTheMeanAndDividesByTheRange) {
   Spectrogram db(2, 2);
   db << 0, 1, 2, 3;
   const Spectrogram norm = normalize_clip(db);
+  // Within 4 ulps: a mean of small integers (exact), one subtraction and one division by 3.
   EXPECT_FLOAT_EQ(norm(0, 0), -0.5f);
   EXPECT_FLOAT_EQ(norm(0, 1), (1 - 1.5f) / 3);
   EXPECT_FLOAT_EQ(norm(1, 1), 0.5f);

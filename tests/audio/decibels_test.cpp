@@ -7,18 +7,26 @@
 #include "dancepro/audio/music_features.hpp"
 #include "dancepro/io/error.hpp"
 #include "golden_cases.hpp"
+#include "support/float_tolerance.hpp"
 
 namespace dancepro::audio {
 namespace {
 
-constexpr double kDbTolerance = 0.01;  // the parity bound, dB
+// The parity requirement against librosa, in dB: a requirement, not a rounding bound. Both
+// pipelines round in float32 through an FFT whose codelets depend on the CPU; the statistical
+// FFT error per bin, u·√(log2 2048)·‖frame‖₂ (support/float_tolerance.hpp), is about 2e-7 of a
+// frame's peak amplitude, so 4.34 · 2 · 2e-7 · 10^(p/20) dB at p dB below it: 2e-3 dB at the
+// 80 dB floor (where top_db clips both sides to the same value), 5 times inside 0.01 dB for
+// either implementation, whichever CPU made the golden and runs the test.
+constexpr double kDbTolerance = 0.01;
 
 double worst_abs_error(const Spectrogram& a, const Spectrogram& b) {
   return (a - b).cwiseAbs().maxCoeff();
 }
 
 // Per-frame band sums of the full-length array against the stored float64 sums: every frame is
-// checked, to within the per-value tolerance times the band count.
+// checked, to within the per-value tolerance times the band count (each of the 80 values within
+// it; the float64 sums add nothing worth counting).
 void expect_frame_sums(const Spectrogram& full, const std::string& file, double per_value) {
   const std::vector<float> sums = test::read_golden_vector(file);
   ASSERT_EQ(static_cast<Eigen::Index>(sums.size()), full.cols());
@@ -69,6 +77,8 @@ Spectrogram row(std::initializer_list<float> values) {
 
 TEST(PowerToDb, IsTenLog10WithAFloorTopDbBelowTheMaximum) {
   const Spectrogram db = power_to_db(row({1.0f, 10.0f, 100.0f, 1e-3f, 0.0f}), 1.0, 1e-10, 40.0);
+  // Within 4 ulps (here and below): 10·log10 of powers of ten is exact but for log10's last ulp
+  // (glibc picks an FMA variant on some CPUs) and one product.
   EXPECT_FLOAT_EQ(db(0, 0), 0.0f);
   EXPECT_FLOAT_EQ(db(0, 1), 10.0f);
   EXPECT_FLOAT_EQ(db(0, 2), 20.0f);
@@ -85,8 +95,10 @@ TEST(PowerToDb, ClampsAtAminWithoutAFloor) {
 
 TEST(PowerToDb, MeasuresAgainstTheReference) {
   const Spectrogram db = power_to_db(row({2.0f, 20.0f}), 2.0, 1e-10, std::nullopt);
-  EXPECT_NEAR(db(0, 0), 0.0f, 1e-6);
-  EXPECT_NEAR(db(0, 1), 10.0f, 1e-5);
+  // Tolerance: 10·(log10(p) − log10(ref)), each log within an ulp of ≤ 1.3, the difference and
+  // the product one rounding each: 4 roundings at 10 · 1.3 (0 is exact only if the logs are).
+  EXPECT_NEAR(db(0, 0), 0.0f, dancepro::test::rounding_bound(13, {4}));
+  EXPECT_NEAR(db(0, 1), 10.0f, dancepro::test::rounding_bound(13, {4}));
 }
 
 TEST(PowerToDb, TheFloorIsTheFloat64MaxMinusTopDbRoundedToFloat32) {

@@ -9,6 +9,7 @@
 
 #include "dancepro/io/error.hpp"
 #include "golden_cases.hpp"
+#include "support/float_tolerance.hpp"
 #include "support/test_paths.hpp"
 #include "wav_files.hpp"
 
@@ -59,8 +60,13 @@ TEST_P(DecodeGolden, MatchesTheReferenceDecoderSampleForSample) {
     sum_squares += static_cast<double>(s) * s;
     max_abs = std::max(max_abs, std::abs(s));
   }
-  EXPECT_NEAR(sum, stats["sum_f64"].get<double>(), 1e-9 * std::max(1.0, std::abs(sum)));
-  EXPECT_NEAR(sum_squares, stats["sumsq_f64"].get<double>(), 1e-9 * sum_squares);
+  // Tolerances: the samples are the golden's bit for bit (the SHA-256 below: libsndfile's MPEG
+  // decoder, mpg123, uses its AVX synthesis on every AVX CPU), so only the order of the float64
+  // sums may differ from numpy's pairwise one: γ_n of Σ|s| ≤ n · max|s| and of Σs².
+  const double n = static_cast<double>(audio.samples.size());
+  EXPECT_NEAR(sum, stats["sum_f64"].get<double>(),
+              dancepro::test::reordering_bound(n * stats["max_abs"].get<double>(), {n}, dancepro::test::kFloat64Roundoff));
+  EXPECT_NEAR(sum_squares, stats["sumsq_f64"].get<double>(), dancepro::test::reordering_bound(sum_squares, {n}, dancepro::test::kFloat64Roundoff));
   EXPECT_EQ(max_abs, stats["max_abs"].get<float>());
   EXPECT_EQ(sha256_of_float32_samples(audio.samples), stats["sha256_f32le"].get<std::string>());
 

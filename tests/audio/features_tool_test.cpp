@@ -43,6 +43,7 @@ TEST(FeaturesTool, WritesTheExactDbAsFramesByBands) {
   EXPECT_EQ(array.shape, (std::vector<std::int64_t>{181, 80}));
   const std::vector<float> ours = array.to<float>();
   const std::vector<float> golden = frames_by_bands(test::read_golden_matrix("synth_click120.exact.db.npy"));
+  // The dB parity requirement, 0.01 dB (decibels_test.cpp), through the tool's float32 output.
   for (std::size_t i = 0; i < golden.size(); ++i) ASSERT_NEAR(ours[i], golden[i], 0.01) << i;
 }
 
@@ -55,7 +56,9 @@ TEST(FeaturesTool, WritesTheOfficialNormalisedDb) {
   EXPECT_EQ(array.shape, (std::vector<std::int64_t>{180, 80}));
   const std::vector<float> ours = array.to<float>();
   const std::vector<float> golden = frames_by_bands(test::read_golden_matrix("synth_click120.official.norm.npy"));
-  for (std::size_t i = 0; i < golden.size(); ++i) ASSERT_NEAR(ours[i], golden[i], 0.01 / 80) << i;
+  // Tolerance from the dB parity requirement ε = 0.01 dB over the clip's 80 dB range: 4ε / 80
+  // (clip_normalization_test.cpp).
+  for (std::size_t i = 0; i < golden.size(); ++i) ASSERT_NEAR(ours[i], golden[i], 4 * 0.01 / 80) << i;
 }
 
 TEST(FeaturesTool, WritesOnsetsAsFloat32AndBeatsAsInt64Frames) {

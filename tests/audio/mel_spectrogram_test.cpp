@@ -9,8 +9,12 @@
 namespace dancepro::audio {
 namespace {
 
-// The criterion: relative error ≤ 1e-4 wherever the reference power is at least 1e-6 of
-// its maximum. Returns the worst relative error there, and counts the entries checked.
+// The parity requirement: relative error ≤ 1e-4 wherever the reference power is at least 1e-6 of
+// its maximum. A requirement, not a rounding bound: at 60 dB below the peak a bin's statistical
+// float32 FFT error, u·√(log2 2048) ≈ 2e-7 of the frame's norm (support/float_tolerance.hpp),
+// is 2e-4 of its amplitude, 4e-4 of its power, and a mel band averages tens of bins and frames
+// of such errors of either sign, ours and librosa's alike. Returns the worst relative error
+// there, and counts the entries checked.
 double worst_relative_error(const Spectrogram& ours, const Spectrogram& golden, double golden_max,
                             std::int64_t* checked = nullptr) {
   double worst = 0;
@@ -35,6 +39,7 @@ TEST_P(MelGolden, ExactPresetMatchesLibrosa) {
   const auto& exact = c.json["exact"];
   ASSERT_EQ(mel.cols(), exact["n_frames"].get<Eigen::Index>());
   ASSERT_EQ(mel.rows(), 80);
+  // The requirement at the peak, where the FFT's relative error is smallest.
   EXPECT_NEAR(mel.maxCoeff(), exact["mel_max"].get<double>(), 1e-4 * exact["mel_max"].get<double>());
   const auto& entry = exact["arrays"]["mel_power"];
   const Spectrogram golden = test::read_golden_matrix(entry["file"]);

@@ -7,6 +7,7 @@
 #include "dancepro/audio/resample.hpp"
 #include "dancepro/io/error.hpp"
 #include "golden_cases.hpp"
+#include "support/float_tolerance.hpp"
 
 namespace dancepro::audio {
 namespace {
@@ -65,7 +66,10 @@ TEST(DanceFeatures, OfficialClipRepeatsTheTailWhenTheSongIsShort) {
   ASSERT_EQ(f.rows(), 80);
   ASSERT_EQ(f.cols(), 200);
   EXPECT_EQ(f.rightCols(20), f.middleCols(160, 20));
-  EXPECT_NEAR(f.mean(), 0.0, 1e-6);
+  // Tolerance: normalised values lie in [−1, 1]; the clip's mean was removed with numpy's
+  // pairwise float32 mean (⌈log2 16000⌉ + 1 roundings), and Eigen's float32 sum of the 16,000
+  // results runs in 4 lanes of 4,000 terms: γ_4000 at the mean |value| ≤ 1.
+  EXPECT_NEAR(f.mean(), 0.0, dancepro::test::rounding_bound(1.0, {15, 4000}));
 }
 
 TEST(DanceFeatures, OfficialClipIsTheMelOfTheCutSignalThenDbAndNormalisation) {
@@ -89,7 +93,8 @@ TEST(DanceFeatures, ExactClipOfTheWholeSongIsItsNormalisedDb) {
   const Spectrogram golden_db = test::read_golden_matrix(c.json["exact"]["arrays"]["db"]["file"]);
   const Spectrogram f = music_features_for_dance(test::golden_input(c), exact_preset(), golden_db.cols());
   const double range = golden_db.maxCoeff() - golden_db.minCoeff();
-  EXPECT_LE((f - normalize_clip(golden_db)).cwiseAbs().maxCoeff(), 0.01 / range);
+  // Tolerance from the dB parity requirement ε = 0.01 dB: 4ε / range (clip_normalization_test).
+  EXPECT_LE((f - normalize_clip(golden_db)).cwiseAbs().maxCoeff(), 4 * 0.01 / range);
 }
 
 TEST(DanceFeatures, ExactClipColumnTIsStftFrameTOfTheWholeSong) {
@@ -120,6 +125,9 @@ TEST(DanceFeatures, SongsAtOtherRatesAreResampledFirst) {
   const Spectrogram reference = preset_mel(chirp, exact);
   const Spectrogram converted = preset_mel(at48k, exact);
   ASSERT_EQ(converted.cols(), reference.cols());
+  // Not a rounding tolerance: soxr's HQ filter passes 0.91 of the band with ≤ 0.01 dB ripple
+  // and its transition band is what differs between the two rates' STFT bins; 1% of a band's
+  // power at bands within 20 dB of the peak (0.04 dB) bounds both.
   const float loud = 1e-2f * reference.maxCoeff();
   for (Eigen::Index t = 0; t < reference.cols(); ++t)
     for (Eigen::Index b = 0; b < reference.rows(); ++b)

@@ -43,6 +43,7 @@ TEST(NumpyMean, IsThePairwiseSumOverTheCountInFloat32) {
 
 TEST(NumpyStd, UsesDdofInTheDenominator) {
   const std::vector<float> values = {1, 2, 3, 4};
+  // Within 4 ulps: an exact sum of squared deviations of small numbers, one division, one root.
   EXPECT_FLOAT_EQ(numpy_std(values, 1), std::sqrt(5.0f / 3.0f));
   EXPECT_FLOAT_EQ(numpy_std(values, 0), std::sqrt(1.25f));
 }

@@ -34,7 +34,11 @@ TEST(OnsetStrength, MedianAggregateReproducesLibrosaBitForBit) {
 
 class OnsetGolden : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(OnsetGolden, ExactPresetMatchesLibrosaToOnePartInAThousand) {
+// The onset strength is a band mean of positive dB rises, max(0, x[t] − x[t − lag]): with every
+// dB value within the parity requirement ε = 0.01 dB of librosa's (decibels_test.cpp), a rise
+// moves by at most 2ε, and neither max(0, ·) nor the mean can move it more. (A relative
+// criterion cannot hold for an envelope near 0, whose rises cancel.)
+TEST_P(OnsetGolden, ExactPresetMatchesLibrosaWithinTwiceTheDbParity) {
   DANCEPRO_REQUIRE_DECODER();
   const test::GoldenCase c = test::golden_case(GetParam());
   const FeaturePreset preset = exact_preset();
@@ -42,13 +46,8 @@ TEST_P(OnsetGolden, ExactPresetMatchesLibrosaToOnePartInAThousand) {
       preset_onset(test::golden_input_db(c, preset), preset);
   const std::vector<float> golden = test::read_golden_vector(c.json["exact"]["arrays"]["onset"]["file"]);
   ASSERT_EQ(onset.size(), golden.size());
-  for (std::size_t t = 0; t < golden.size(); ++t) {
-    if (golden[t] == 0.0f) {
-      ASSERT_LE(std::abs(onset[t]), 1e-6f) << "frame " << t;
-      continue;
-    }
-    ASSERT_LE(std::abs(onset[t] - golden[t]) / golden[t], 1e-3) << "frame " << t;
-  }
+  const double tolerance = 2 * 0.01;
+  for (std::size_t t = 0; t < golden.size(); ++t) ASSERT_NEAR(onset[t], golden[t], tolerance) << "frame " << t;
 }
 
 INSTANTIATE_TEST_SUITE_P(Golden, OnsetGolden, ::testing::ValuesIn(test::preset_case_names()),
@@ -75,6 +74,7 @@ TEST(OnsetStrength, MaxFilteredReferenceSuppressesVibrato) {
   db(3, 2) = 10;
   const std::vector<float> plain = onset_strength(db, {.hop = 512, .center = false});
   const std::vector<float> filtered = onset_strength(db, {.hop = 512, .max_size = 3, .center = false});
+  // Within 4 ulps: integer rises summed exactly, one division by 5.
   EXPECT_FLOAT_EQ(plain[1], 10.0f / 5);
   EXPECT_FLOAT_EQ(filtered[1], 0.0f);
 }

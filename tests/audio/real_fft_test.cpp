@@ -10,6 +10,8 @@
 #include <thread>
 #include <vector>
 
+#include "support/float_tolerance.hpp"
+
 namespace dancepro::audio {
 namespace {
 
@@ -20,8 +22,11 @@ TEST(RealFft, TransformsACosineIntoTwoConjugateBins) {
   ASSERT_EQ(fft.spectrum().size(), 33u);
   for (int k = 0; k < 33; ++k) {
     const double expected = k == 5 ? 32.0 : 0.0;  // N/2 in bin 5, the other half in bin 59
-    EXPECT_NEAR(fft.spectrum()[k].real(), expected, 1e-12) << "bin " << k;
-    EXPECT_NEAR(fft.spectrum()[k].imag(), 0.0, 1e-12) << "bin " << k;
+    // Tolerance: Higham's float64 FFT bound at ‖y‖₂ = √64 · ‖x‖₂ = 8 · √32 (the cosines are
+    // within u of exact; FFTW's codelets, picked per CPU, only reorder the same bound).
+    const double tolerance = dancepro::test::fft_error_bound(64, 8 * std::sqrt(32.0), dancepro::test::kFloat64Roundoff);
+    EXPECT_NEAR(fft.spectrum()[k].real(), expected, tolerance) << "bin " << k;
+    EXPECT_NEAR(fft.spectrum()[k].imag(), 0.0, tolerance) << "bin " << k;
   }
 }
 
@@ -33,7 +38,14 @@ TEST(RealFft, InverseOfForwardIsSizeTimesTheSignal) {
   fft.forward();
   EXPECT_EQ(fft.signal()[17], x[17]);  // forward keeps its input
   fft.inverse();
-  for (int n = 0; n < 960; ++n) ASSERT_NEAR(fft.signal()[n], 960 * x[n], 1e-9 * 960 * 100) << n;
+  // Tolerance: two float64 transforms of 960 (⌈log2⌉ = 10 stages), each within Higham's bound
+  // of its output's norm: ‖y‖₂ = √960·‖x‖₂ forward, √960·‖y‖₂ = 960·‖x‖₂ inverse.
+  double norm = 0;
+  for (const double v : x) norm += v * v;
+  norm = std::sqrt(norm);
+  const double tolerance = std::sqrt(960.0) * dancepro::test::fft_error_bound(960, std::sqrt(960.0) * norm, dancepro::test::kFloat64Roundoff) +
+                           dancepro::test::fft_error_bound(960, 960 * norm, dancepro::test::kFloat64Roundoff);
+  for (int n = 0; n < 960; ++n) ASSERT_NEAR(fft.signal()[n], 960 * x[n], tolerance) << n;
 }
 
 TEST(RealFftPair, GivesThePowerSpectraOfBothSignals) {
@@ -56,13 +68,17 @@ TEST(RealFftPair, GivesThePowerSpectraOfBothSignals) {
     return power;
   };
   const std::vector<double> expected_a = reference(a), expected_b = reference(b);
-  // Amplitudes within float32 rounding: a few ulps of the bin, plus a few ulps of the louder
-  // signal's peak (the pair shares one transform, so its rounding follows the louder signal).
-  const double peak = std::sqrt(*std::max_element(expected_a.begin(), expected_a.end()));
-  const double ulp = std::numeric_limits<float>::epsilon();
+  // Tolerance on the amplitudes: the pair is one float32 complex transform of z = a + ib, within
+  // Higham's bound at ‖Z‖₂ = √n·‖z‖₂ (so its rounding follows the louder signal), plus the
+  // inputs' rounding to float32 (u·Σ|z|, ≤ u·√n·‖z‖₂), the split into two spectra (u of the
+  // bin) and the power and its root (2u of the bin).
+  double norm = 0;
+  for (int i = 0; i < n; ++i) norm += a[i] * a[i] + b[i] * b[i];
+  norm = std::sqrt(norm);
+  const double shared = dancepro::test::fft_error_bound(n, std::sqrt(n) * norm) + dancepro::test::kFloat32Roundoff * std::sqrt(n) * norm;
   for (int k = 0; k <= n / 2; ++k) {
     for (const auto& [ours, theirs] : {std::pair{power_a[k], expected_a[k]}, std::pair{power_b[k], expected_b[k]}})
-      ASSERT_NEAR(std::sqrt(ours), std::sqrt(theirs), 8 * ulp * (std::sqrt(theirs) + peak)) << "bin " << k;
+      ASSERT_NEAR(std::sqrt(ours), std::sqrt(theirs), shared + 3 * dancepro::test::kFloat32Roundoff * std::sqrt(theirs)) << "bin " << k;
   }
 }
 
@@ -77,6 +93,7 @@ TEST(RealFft, InstancesOnManyThreadsShareOnePlanSafely) {
       peaks[t] = fft.spectrum()[0].real();
     });
   for (auto& thread : threads) thread.join();
+  // Exact on any CPU: bin 0 of ones sums ones, exact in any order.
   for (int t = 0; t < 8; ++t) EXPECT_EQ(peaks[t], 512 + 16 * (t % 2));
 }
 

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "dancepro/io/error.hpp"
+#include "support/float_tolerance.hpp"
 
 namespace dancepro::audio {
 namespace {
@@ -31,13 +32,16 @@ TEST(Resample, GivesCeilOfTheRatioSamples) {
 TEST(Resample, KeepsASineAtItsFrequencyAndAmplitude) {
   DANCEPRO_REQUIRE_RESAMPLER();
   // 1 kHz at 48 kHz to 44.1 kHz: away from the ends, the output is the same sine sampled at
-  // 44.1 kHz, to within soxr's HQ passband ripple and stopband (far below 1e-3 of full scale).
+  // 44.1 kHz, to within soxr's HQ specification, not a rounding bound: 20-bit precision (2^-20
+  // of full scale) and ≤ 0.01 dB passband ripple (a factor 10^(0.01/20): 5.8e-4 of the 0.5
+  // amplitude), with float32 samples (u · 0.5). soxr picks SIMD kernels by CPU; the bound holds
+  // for any of them.
   const std::vector<float> out = resample(sine(1000, 48000, 48000), 48000, 44100);
   const std::vector<float> expected = sine(1000, 44100, out.size());
   double worst = 0;
   for (std::size_t i = 2000; i + 2000 < out.size(); ++i)
     worst = std::max(worst, static_cast<double>(std::abs(out[i] - expected[i])));
-  EXPECT_LT(worst, 1e-3);
+  EXPECT_LT(worst, 0.5 * (std::pow(10.0, 0.01 / 20) - 1) + 0x1p-20 + dancepro::test::rounding_bound(0.5, {2}));
 }
 
 TEST(Resample, ConvertsAudioAndItsRate) {

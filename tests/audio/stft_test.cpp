@@ -7,6 +7,7 @@
 
 #include "dancepro/audio/real_fft.hpp"
 #include "dancepro/io/error.hpp"
+#include "support/float_tolerance.hpp"
 
 namespace dancepro::audio {
 namespace {
@@ -31,20 +32,27 @@ TEST(StftFrameCount, CountsWholeWindowsWhenNotCentred) {
 TEST(StftWindow, IsAPeriodicHannWindow) {
   const std::vector<double> w = stft_window({.n_fft = 4, .hop = 1});
   ASSERT_EQ(w.size(), 4u);
+  // Within 4 ulps: 0.5 − 0.5·cos(2πn/4) with cos within an ulp of 1, 0, −1 (our compiled code,
+  // the same on any x86-64 CPU but for glibc's cos, which is within an ulp).
   EXPECT_DOUBLE_EQ(w[0], 0.0);
   EXPECT_DOUBLE_EQ(w[1], 0.5);
   EXPECT_DOUBLE_EQ(w[2], 1.0);
   EXPECT_DOUBLE_EQ(w[3], 0.5);
   const std::vector<double> long_window = stft_window({.n_fft = 2048, .hop = 512});
+  // Tolerance: the same formula, possibly with another rounding of the angle and of cos (≤ 1 ulp
+  // each, glibc picks an FMA variant on some CPUs): 0.5 · 3 roundings at 1, plus one of the sum.
   for (int n = 0; n < 2048; ++n)
-    ASSERT_NEAR(long_window[n], 0.5 - 0.5 * std::cos(2 * std::numbers::pi * n / 2048), 1e-15);
+    ASSERT_NEAR(long_window[n], 0.5 - 0.5 * std::cos(2 * std::numbers::pi * n / 2048),
+                dancepro::test::rounding_bound(1.0, {4}, dancepro::test::kFloat64Roundoff));
 }
 
 TEST(StftWindow, ShorterWindowsAreCentredInTheFrame) {
   const std::vector<double> w = stft_window({.n_fft = 8, .hop = 1, .win_length = 4});
   const std::vector<double> expected = {0, 0, 0, 0.5, 1, 0.5, 0, 0};
   ASSERT_EQ(w.size(), expected.size());
-  for (std::size_t i = 0; i < w.size(); ++i) EXPECT_NEAR(w[i], expected[i], 1e-16) << i;
+  // Tolerance: the 4-point Hann values 0, 0.5, 1, 0.5 within a rounding of cos at 1.
+  for (std::size_t i = 0; i < w.size(); ++i)
+    EXPECT_NEAR(w[i], expected[i], dancepro::test::rounding_bound(1.0, {2}, dancepro::test::kFloat64Roundoff)) << i;
 }
 
 TEST(StftPower, PutsABinCentredSineInItsBinWithHannGain) {
@@ -57,9 +65,20 @@ TEST(StftPower, PutsABinCentredSineInItsBinWithHannGain) {
   const Spectrogram p = stft_power(y, {.n_fft = n_fft, .hop = 512});
   ASSERT_EQ(p.rows(), 513);
   const int t = 5;  // a frame inside the signal
-  EXPECT_NEAR(p(bin, t), std::pow(0.5 * n_fft / 4, 2), 1e-3 * std::pow(0.5 * n_fft / 4, 2));
-  EXPECT_NEAR(p(bin + 1, t), std::pow(0.5 * n_fft / 8, 2), 1e-3 * std::pow(0.5 * n_fft / 8, 2));
-  EXPECT_LT(p(bin + 5, t), 1e-6 * p(bin, t));
+  // Tolerance: the DFT of a bin-centred sine under the periodic Hann window is exactly A·N/4 in
+  // bin k (A·N/8 beside it, 0 beyond), so only rounding remains: the frame pair's float32
+  // transform, within Higham's bound at √n times the pair's norm (two such frames, each
+  // ‖A·sin·w‖₂ ≤ A·√(3N/8)), and the samples' and window's rounding (u·Σ|y·w| each). A bin's
+  // amplitude error δ moves its power by 2|X|δ + δ², and |X|² itself rounds by 3u·|X|².
+  const double frame = 0.5 * std::sqrt(3.0 * n_fft / 8);
+  const double delta = dancepro::test::fft_error_bound(n_fft, std::sqrt(n_fft) * std::sqrt(2.0) * frame) +
+                       2 * dancepro::test::kFloat32Roundoff * 0.5 * n_fft / 2;
+  const auto power_tolerance = [&](double amplitude) {
+    return 2 * amplitude * delta + delta * delta + 3 * dancepro::test::kFloat32Roundoff * amplitude * amplitude;
+  };
+  EXPECT_NEAR(p(bin, t), std::pow(0.5 * n_fft / 4, 2), power_tolerance(0.5 * n_fft / 4));
+  EXPECT_NEAR(p(bin + 1, t), std::pow(0.5 * n_fft / 8, 2), power_tolerance(0.5 * n_fft / 8));
+  EXPECT_LT(p(bin + 5, t), power_tolerance(0.0));
 }
 
 TEST(StftPower, ReflectPaddingMirrorsTheSignalAboutItsEnds) {
@@ -107,6 +126,10 @@ TEST(StftPower, AQuietFrameBesideALoudOneKeepsItsPrecision) {
   // Frames are transformed in pairs; a pair's rounding follows its louder frame. Noise 80 dB
   // down, then a loud chord from mid-frame on: every bin within 60 dB of the spectrogram's peak
   // stays within 1e-4 of the float64 reference (the bound of the mel parity test, per bin).
+  // A requirement, not a rounding bound: the float32 transform's statistical error per bin,
+  // u·√(log2 2048)·‖pair‖₂ ≈ 2e-7 · 2 · 8.3 (support/float_tolerance.hpp), is 2e-5 of a bin
+  // 60 dB (10^-3 in amplitude) below the chord's peak (≈ 154) in power: 5 times inside 1e-4,
+  // whichever codelets FFTW picks.
   std::vector<float> y(40000);
   std::uint32_t state = 1;
   for (std::size_t i = 0; i < y.size(); ++i) {

@@ -4,6 +4,7 @@
 
 #include "dancepro/io/error.hpp"
 #include "golden_cases.hpp"
+#include "support/float_tolerance.hpp"
 
 namespace dancepro::audio {
 namespace {
@@ -13,6 +14,9 @@ class TempoGolden : public ::testing::TestWithParam<std::string> {};
 TEST_P(TempoGolden, EstimateFromLibrosasEnvelopeIsLibrosasTempo) {
   const test::GoldenCase c = test::golden_case(GetParam());
   const std::vector<float> onset = test::read_golden_vector(c.json["exact"]["arrays"]["onset"]["file"]);
+  // Exact on any CPU: the tempo is the bpm of the tempogram's best bin, a discrete value; the
+  // float64 FFT's rounding (≈ 1e-15 of the tempogram, whichever codelets FFTW picks) could only
+  // change an exact tie between bins.
   EXPECT_DOUBLE_EQ(estimate_tempo(onset, 44100, 735), c.json["exact"]["tempo_bpm"].get<double>());
 }
 
@@ -35,7 +39,10 @@ TEST(MeanTempogram, IsOneAtLagZeroAndPeaksAtThePeriod) {
   std::vector<float> onset(600, 0.0f);
   for (std::size_t t = 0; t < onset.size(); t += 20) onset[t] = 1.0f;
   const std::vector<double> tg = mean_tempogram(onset, 120);
-  EXPECT_NEAR(tg[0], 1.0, 1e-12);
+  // Exact but for the mean's rounding: each window's autocorrelation is normalised by its
+  // largest lag, which is lag 0 (x/x = 1 whatever the FFT's rounding), and 600 of them are
+  // summed and averaged in float64.
+  EXPECT_NEAR(tg[0], 1.0, dancepro::test::rounding_bound(1.0, {600}, dancepro::test::kFloat64Roundoff));
   EXPECT_GT(tg[20], tg[19]);
   EXPECT_GT(tg[20], tg[21]);
   EXPECT_GT(tg[20], tg[30]);

@@ -20,6 +20,7 @@
 // each use says which magnitude it takes.
 #pragma once
 
+#include <cmath>
 #include <initializer_list>
 
 namespace dancepro::test {
@@ -46,6 +47,26 @@ constexpr double rounding_bound(double magnitude, std::initializer_list<double> 
 constexpr double reordering_bound(double magnitude, std::initializer_list<double> reduction_lengths,
                                   double roundoff = kFloat32Roundoff) {
   return 2 * rounding_bound(magnitude, reduction_lengths, roundoff);
+}
+
+// FFTs (FFTW picks its codelets by CPU). Higham's bound for a radix-2 transform of size n:
+// ‖ŷ − y‖₂ ≤ log2(n)·η / (1 − log2(n)·η) · ‖y‖₂, η = u + γ_4·(√2 + u) (twiddles within u),
+// Theorem 24.2; mixed radices behave alike, with ⌈log2 n⌉ stages. A strict bound on every bin.
+inline double fft_error_bound(double n, double spectrum_norm, double roundoff = kFloat32Roundoff) {
+  double stages = 0;
+  while ((1ull << static_cast<int>(stages)) < n) ++stages;
+  const double eta = roundoff + gamma_n(4, roundoff) * (1.4142135623730951 + roundoff);
+  return stages * eta / (1 - stages * eta) * spectrum_norm;
+}
+
+// The statistical size of one bin's FFT error: the errors of the log2(n) stages are independent
+// and spread over the n bins (Higham §24.1; Schatzman, SIAM J. Sci. Comput. 17, 1996), so a bin
+// errs by about u·√(log2 n)·‖frame‖₂ (Parseval: ‖y‖₂ = √n·‖frame‖₂). Not a bound: the
+// parity requirements against librosa (0.01 dB, 1e-4 of the mel power) are checked against it.
+inline double fft_bin_error_estimate(double n, double frame_norm, double roundoff = kFloat32Roundoff) {
+  double stages = 0;
+  while ((1ull << static_cast<int>(stages)) < n) ++stages;
+  return roundoff * std::sqrt(stages) * frame_norm;
 }
 
 }  // namespace dancepro::test

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "dancepro/io/error.hpp"
+#include "support/float_tolerance.hpp"
 #include "synthetic_dances.hpp"
 
 namespace dancepro::data {
@@ -94,8 +95,12 @@ TEST(Batch, PooledAlignmentColumnsSumToOneOverRealFrames) {
   const std::vector<CropWindow> windows = {{0, 300}};
   const Batch b = make_batch(set, examples, windows, enhance_request(320, 8, false));
   const auto sums = b.alignment[0].sum(0);  // per latent music column
-  for (int j = 0; j < 37; ++j) EXPECT_NEAR(sums[j].item<float>(), 1.0f, 1e-5f) << "column " << j;
-  EXPECT_NEAR(sums[37].item<float>(), 0.5f, 1e-5f);  // frames 296..299 of 296..303
+  // Tolerance: a latent column sums the 8 frames' weights (each column of total 1, weights
+  // rounded once to float32) scaled by 1/8 exactly, ≤ 2 · 8 weights, then torch sums the 40
+  // latent rows: 1 + 16 + 40 roundings at 1.
+  const double tolerance = test::rounding_bound(1.0, {1, 16, 40});
+  for (int j = 0; j < 37; ++j) EXPECT_NEAR(sums[j].item<float>(), 1.0f, tolerance) << "column " << j;
+  EXPECT_NEAR(sums[37].item<float>(), 0.5f, tolerance);  // frames 296..299 of 296..303
   EXPECT_EQ(sums.narrow(0, 38, 2).sum().item<float>(), 0.0f);
 }
 

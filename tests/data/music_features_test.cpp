@@ -22,7 +22,10 @@ float max_difference(const std::vector<float>& a, const audio::Spectrogram& b, E
   return worst;
 }
 
-// The exact preset: a dance's input cut from the song-level dB is the audio module's own.
+// The exact preset: a dance's input cut from the song-level dB is the audio module's own, value
+// for value. Exact on any CPU: both take the same STFT frames of the whole song (the same
+// samples, pairs and FFT plans in one process), the same dB per value, the clip's floor
+// (max − top_db, which dominates the song's) and the same normalisation.
 TEST(MusicFeatures, ExactPresetDanceInputEqualsTheAudioModules) {
   const audio::FeaturePreset preset = audio::exact_preset();
   const SongFeatures whole = song_features("mBR0", song(), preset);
@@ -31,7 +34,7 @@ TEST(MusicFeatures, ExactPresetDanceInputEqualsTheAudioModules) {
     const auto mine = dance_music_features(whole, frames, preset);
     const auto reference = audio::music_features_for_dance(song(), preset, frames);
     ASSERT_EQ(reference.cols(), frames);
-    EXPECT_LT(max_difference(mine, reference, frames), 1e-6f) << frames << " frames";
+    EXPECT_EQ(max_difference(mine, reference, frames), 0.0f) << frames << " frames";
   }
 }
 
@@ -40,8 +43,9 @@ TEST(MusicFeatures, PastTheSongsEndIsSilence) {
   const audio::FeaturePreset preset = audio::exact_preset();
   const SongFeatures whole = song_features("mBR0", song(), preset);
   const int frames = whole.frames + 200;
-  EXPECT_LT(max_difference(dance_music_features(whole, frames, preset),
-                           audio::music_features_for_dance(song(), preset, frames), frames), 1e-6f);
+  // Exact, as above: the silent frames are the dB of zero power on both sides.
+  EXPECT_EQ(max_difference(dance_music_features(whole, frames, preset),
+                           audio::music_features_for_dance(song(), preset, frames), frames), 0.0f);
 }
 
 // The official preset cuts the signal itself: only the last column of the cut (and the copies
@@ -54,8 +58,16 @@ TEST(MusicFeatures, OfficialPresetDiffersOnlyInTheCutsLastColumn) {
   const int frames = 600;  // ≤ 736: the cut has exactly `frames` columns, no tail repetition
   const auto mine = dance_music_features(whole, frames, preset);
   const auto reference = audio::music_features_for_dance(song(), preset, frames);
-  // dB values up to ~100 in magnitude: a few float32 ulps of the FFT's rounding.
-  EXPECT_LT(max_difference(mine, reference, frames - 1), 2e-5f);
+  // Frames go through the FFT in pairs (t, t + 1): columns before the cut's last pair see the
+  // same samples in the same pairs, so they are identical on any CPU. The last pair's first
+  // column shares its transform with the cut's last column, which sees other samples: the same
+  // value up to that transform's float32 rounding, inside the dB parity requirement (0.01 dB,
+  // audio/decibels_test.cpp) that holds against another FFT altogether.
+  EXPECT_EQ(max_difference(mine, reference, frames - 2), 0.0f);
+  float last_pair = 0;
+  for (int band = 0; band < kMelBands; ++band)
+    last_pair = std::max(last_pair, std::abs(mine[(frames - 2) * kMelBands + band] - reference(band, frames - 2)));
+  EXPECT_LT(last_pair, 0.01f);
 }
 
 TEST(MusicFeatures, RejectsAPresetWithAnotherBandCount) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <algorithm>
 
 #include "amateur_val_set.hpp"
 #include "dancepro/data/music_features.hpp"
@@ -10,6 +11,7 @@
 #include "dancepro/motion/forward_kinematics.hpp"
 #include "dancepro/motion/motion.hpp"
 #include "dancepro/motion/motion_features.hpp"
+#include "support/float_tolerance.hpp"
 #include "support/test_paths.hpp"
 #include "synthetic_dances.hpp"
 
@@ -29,7 +31,29 @@ TEST(TrainingSet, MotionFeaturesEqualThoseOfTheBvhsForwardKinematics) {
   ASSERT_EQ(set.motion_features[0].size(), expected.size());
   double worst = 0;
   for (std::size_t i = 0; i < expected.size(); ++i) worst = std::max(worst, std::abs(set.motion_features[0][i] - expected[i]));
-  EXPECT_LT(worst, 1e-4);  // features lie in [0, 1]; the difference is float32 rounding
+  // Tolerance: the set keeps directions and the root in float32 (u of each component), so its
+  // positions differ from the double FK's by at most u · (|root| + the chain's bone lengths,
+  // ≤ their sum); a feature is a step |Δp| (two positions) over the largest step, or a change of
+  // steps (four positions) over the largest change: 4δ / min(max step, max change), plus the
+  // float32 rounding of the stored feature (u, features lie in [0, 1]).
+  const std::vector<Eigen::Vector3d> p = motion::select_canonical(motion::global_positions(m), m.joint_count(),
+                                                                  motion::kAistppCanonicalJoints);
+  double root = 0, bones = 0, max_step = 0, max_change = 0;
+  for (const float length : one.professionals[one.amateurs[0].professional].bone_lengths) bones += length;
+  const std::size_t joints = motion::kCanonicalJointCount;
+  for (std::size_t t = 0; t < p.size() / joints; ++t) {
+    root = std::max(root, p[t * joints].cwiseAbs().maxCoeff());
+    for (std::size_t j = 0; t >= 1 && j < joints; ++j) {
+      const Eigen::Vector3d step = (p[t * joints + j] - p[(t - 1) * joints + j]).cwiseAbs();
+      max_step = std::max(max_step, step.maxCoeff());
+      if (t >= 2) {
+        const Eigen::Vector3d before = (p[(t - 1) * joints + j] - p[(t - 2) * joints + j]).cwiseAbs();
+        max_change = std::max(max_change, (step - before).cwiseAbs().maxCoeff());
+      }
+    }
+  }
+  const double delta = test::kFloat32Roundoff * (root + bones);
+  EXPECT_LT(worst, 4 * delta / std::min(max_step, max_change) + test::kFloat32Roundoff);
 }
 
 TEST(TrainingSet, MusicIsTheDancesCutOfItsSong) {

@@ -32,11 +32,15 @@ TEST(BoneDirections, AreUnitAndIgnoreTheRootTrackOnASharedDance) {
   const Motion motion = test::load_motion(test::first_shared_dance());
   const auto directions = bone_directions(motion, kAistppCanonicalJoints);
   ASSERT_EQ(directions.size(), static_cast<std::size_t>(motion.frames) * 20);
-  for (const auto& d : directions) EXPECT_NEAR(d.norm(), 1.0, 1e-12);
+  // Tolerance: a direction is a difference of two FK positions over the bone's length, so it is
+  // unit up to the FK's rounding over the shortest bone (the hand's, 0.75); the same for two
+  // ways of computing it (kinematics_fixtures.hpp).
+  const double tolerance = test::position_tolerance() / 0.75;
+  for (const auto& d : directions) EXPECT_NEAR(d.norm(), 1.0, tolerance);
   const auto global = select_canonical(global_positions(motion), 27, kAistppCanonicalJoints);
   const auto from_global =
       bone_directions(global, canonical_bone_lengths(motion.skeleton, kAistppCanonicalJoints));
-  EXPECT_LT(test::max_distance(directions, from_global), 1e-12);
+  EXPECT_LT(test::max_distance(directions, from_global), tolerance);
 }
 
 TEST(BoneDirections, AmateurQuaternionsGiveNonUnitDirections) {
@@ -46,9 +50,11 @@ TEST(BoneDirections, AmateurQuaternionsGiveNonUnitDirections) {
   const auto as_stored =
       bone_directions(motion, kAistppCanonicalJoints, QuaternionMatrix::AsStored);
   const auto rigid = bone_directions(motion, kAistppCanonicalJoints);
-  EXPECT_NEAR(rigid[15 - 1].norm(), 1.0, 1e-12);
+  // Tolerances: as above, the FK's rounding over the shortest bone; a quaternion of norm √0.5
+  // shrinks the bone by far more (to about 0.5 + 0.5 cos θ of its length) than 0.001.
+  EXPECT_NEAR(rigid[15 - 1].norm(), 1.0, test::position_tolerance() / 0.75);
   EXPECT_LT(as_stored[15 - 1].norm(), 0.999);
-  EXPECT_LT((as_stored[14 - 1] - rigid[14 - 1]).norm(), 1e-12);  // the upper arm is untouched
+  EXPECT_LT((as_stored[14 - 1] - rigid[14 - 1]).norm(), test::position_tolerance() / 0.75);  // the upper arm is untouched
 }
 
 TEST(BoneDirections, PositionsFromDirectionsInvertThemOnEverySharedDance) {
@@ -59,7 +65,9 @@ TEST(BoneDirections, PositionsFromDirectionsInvertThemOnEverySharedDance) {
     const auto positions =
         select_canonical(root_relative_positions(motion), 27, kAistppCanonicalJoints);
     const auto rebuilt = positions_from_directions(bone_directions(positions, lengths), lengths);
-    EXPECT_LT(test::max_distance(rebuilt, positions), 1e-12);
+    // Tolerance: each bone divided and multiplied by its length (2 roundings of ≤ 18 units), the
+    // chain summed again (9 joints, 1 rounding each at ≤ 44): far inside one FK's bound.
+    EXPECT_LT(test::max_distance(rebuilt, positions), test::position_tolerance());
   }
 }
 

@@ -59,6 +59,7 @@ TEST(BvhFile, ViewsOneFrameRow) {
 
 TEST(BvhFile, GivesRateAndDuration) {
   const BvhFile bvh = three_joints();
+  // Within 4 ulps: 1 / 0.025 and 2 · 0.025, one rounding each.
   EXPECT_DOUBLE_EQ(bvh.fps(), 40);
   EXPECT_DOUBLE_EQ(bvh.duration(), 0.05);
 }

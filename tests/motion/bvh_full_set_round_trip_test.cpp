@@ -13,6 +13,7 @@
 #include "bvh_comparison.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/motion/bvh.hpp"
+#include "support/float_tolerance.hpp"
 #include "support/test_paths.hpp"
 
 namespace dancepro::motion {
@@ -67,7 +68,8 @@ TEST(BvhFullSet, EverySplitDanceRoundTripsWithinAMicro) {
   EXPECT_TRUE(failures.empty()) << failures.size() << " files, first: " << failures.front();
   EXPECT_EQ(frames, 860'330);  // DESIGN §3.2
   RecordProperty("max_value_difference", std::to_string(worst));
-  EXPECT_LE(worst, 1e-6);
+  // Tolerance: values written with 6 decimals (±0.5e-6) and read back (one rounding of ≤ 360).
+  EXPECT_LE(worst, 0.5e-6 + dancepro::test::rounding_bound(360, {2}, dancepro::test::kFloat64Roundoff));
 }
 
 }  // namespace

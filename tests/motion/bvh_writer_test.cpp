@@ -10,6 +10,7 @@
 
 #include "bvh_comparison.hpp"
 #include "bvh_samples.hpp"
+#include "support/float_tolerance.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/motion/bvh.hpp"
 #include "support/test_paths.hpp"
@@ -115,7 +116,9 @@ TEST(BvhWriter, ReproducesTheAistppTextLineForLine) {
 TEST(BvhWriter, RoundTripsEveryAmateurFileWithinAMicro) {
   const auto paths = amateur_files();
   ASSERT_EQ(paths.size(), 80u);
-  expect_round_trips(paths, 1e-6);
+  // Tolerance: the writer's 6 decimals keep any value given with ≤ 6 exactly (the same decimal
+  // string reads back to the same double); 0.5e-6 covers one with more, plus a rounding at 360.
+  expect_round_trips(paths, 0.5e-6 + test::rounding_bound(360, {2}, test::kFloat64Roundoff));
 }
 
 TEST(BvhWriter, ReproducesTheAmateurTextWithFourDecimals) {
@@ -151,7 +154,8 @@ TEST(BvhWriter, RoundsValuesToTheRequestedDecimals) {
   const std::string text = format_bvh(bvh, {.decimals = 2});
   EXPECT_NE(text.find("\n1.23 -0.50 "), std::string::npos) << text;
   const BvhFile back = parse_bvh(text);
-  EXPECT_LE(test::max_value_difference(bvh, back), 0.005);
+  // Tolerance: 2 decimals round by ≤ 0.005, and reading back by a rounding of ≤ 100.
+  EXPECT_LE(test::max_value_difference(bvh, back), 0.005 + test::rounding_bound(100, {2}, test::kFloat64Roundoff));
 }
 
 TEST(BvhWriter, WritesFrameTimeThatReadsBackExactly) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/float_tolerance.hpp"
+
 #include "dancepro/io/error.hpp"
 #include "dancepro/motion/skeleton.hpp"
 #include "kinematics_fixtures.hpp"
@@ -31,7 +33,10 @@ TEST(Canonical, AistppBoneLengthsAreTheDesignTable) {
                           7.3389, 2.0230, 1.9633, 1.9509, 1.6357, 1.6842, 3.1977,
                           5.45,   3.45,   0.75,   3.1977, 5.45,   3.45,   0.75};
   for (int c = 0; c < kCanonicalJointCount; ++c) {
-    EXPECT_NEAR(lengths[c], table[c], 5e-5) << kCanonicalRoles[c];
+    // Tolerance: the table gives 4 decimals (±0.5e-4); a length is a 3-term norm of the file's
+    // 6-decimal offsets, exact to a few roundings.
+    EXPECT_NEAR(lengths[c], table[c], 0.5e-4 + dancepro::test::rounding_bound(8, {4}, dancepro::test::kFloat64Roundoff))
+        << kCanonicalRoles[c];
   }
 }
 

@@ -29,10 +29,13 @@ TEST(ForwardKinematics, ChainsOffsetsThroughParentRotations) {
   std::vector<Eigen::Vector3d> positions(3);
   std::vector<Eigen::Quaterniond> global(3);
   forward_kinematics(chain(), local, Eigen::Vector3d(10, 0, 0), positions, global);
-  EXPECT_LT((positions[0] - Eigen::Vector3d(10, 0, 0)).norm(), 1e-15);  // the offset is not used
-  EXPECT_LT((positions[1] - Eigen::Vector3d(10, 1, 0)).norm(), 1e-15);
-  EXPECT_LT((positions[2] - Eigen::Vector3d(10, 1, 2)).norm(), 1e-15);
-  EXPECT_LT(test::rotation_angle(global[2], local[0] * local[1]), 1e-15);
+  // Tolerance: quarter turns have components cos(π/4) = sin(π/4), rounded; a 2-joint chain of
+  // positions ≤ 10.3: two joints' roundings at 10.3 (angles: two products at 1).
+  const double tolerance = test::position_tolerance(10.3, 2);
+  EXPECT_LT((positions[0] - Eigen::Vector3d(10, 0, 0)).norm(), tolerance);  // the offset is not used
+  EXPECT_LT((positions[1] - Eigen::Vector3d(10, 1, 0)).norm(), tolerance);
+  EXPECT_LT((positions[2] - Eigen::Vector3d(10, 1, 2)).norm(), tolerance);
+  EXPECT_LT(test::rotation_angle(global[2], local[0] * local[1]), test::angle_tolerance(2));
 }
 
 TEST(ForwardKinematics, RootRelativeRemovesOnlyTheTranslation) {
@@ -42,7 +45,9 @@ TEST(ForwardKinematics, RootRelativeRemovesOnlyTheTranslation) {
   for (int t = 0; t < motion.frames; ++t) {
     for (int j = 0; j < motion.joint_count(); ++j) {
       const std::size_t i = static_cast<std::size_t>(t) * motion.joint_count() + j;
-      EXPECT_LT((global[i] - motion.root_positions[t] - relative[i]).norm(), 1e-12);
+      // Tolerance: the same chain, with and without the root added (two roundings at ≤ 44);
+      // the FK bound covers it.
+      EXPECT_LT((global[i] - motion.root_positions[t] - relative[i]).norm(), test::position_tolerance());
     }
   }
 }
@@ -55,16 +60,19 @@ TEST(ForwardKinematics, KeepsBoneLengthsOnASharedDance) {
     for (int j = 1; j < n; ++j) {
       const double length =
           (positions[t * n + j] - positions[t * n + motion.skeleton.parents[j]]).norm();
-      EXPECT_NEAR(length, motion.skeleton.offsets[j].norm(), 1e-12);
+      // Tolerance: two FK positions' rounding (their difference is one rotated offset).
+      EXPECT_NEAR(length, motion.skeleton.offsets[j].norm(), test::position_tolerance());
     }
   }
 }
 
 TEST(ForwardKinematics, AsStoredEqualsNormalisedForUnitQuaternions) {
   const Motion motion = test::first_frames(test::load_motion(test::first_shared_dance()), 100);
+  // Tolerance: two FKs of the same unit quaternions (one normalises them first, moving each by
+  // an ulp).
   EXPECT_LT(test::max_distance(global_positions(motion, QuaternionMatrix::AsStored),
                                global_positions(motion, QuaternionMatrix::Normalised)),
-            1e-12);
+            test::position_tolerance());
 }
 
 TEST(ForwardKinematics, AsStoredReproducesTheAuthorsNonRigidBones) {
@@ -82,9 +90,11 @@ TEST(ForwardKinematics, AsStoredReproducesTheAuthorsNonRigidBones) {
   const Eigen::Vector3d expected =
       Eigen::Vector3d(1, 0, 0) +
       (0.3 * unit_q.toRotationMatrix() + 0.7 * Eigen::Matrix3d::Identity()) * offset;
-  EXPECT_LT((global_positions(motion, QuaternionMatrix::AsStored)[2] - expected).norm(), 1e-14);
+  // Tolerance: a 3-joint chain of positions ≤ 3, Eigen's matrix and quaternion forms rounding
+  // differently.
+  EXPECT_LT((global_positions(motion, QuaternionMatrix::AsStored)[2] - expected).norm(), test::position_tolerance(3, 3));
   EXPECT_LT((global_positions(motion)[2] - (Eigen::Vector3d(1, 0, 0) + unit_q * offset)).norm(),
-            1e-14);
+            test::position_tolerance(3, 3));
 }
 
 TEST(ForwardKinematics, RestPoseAddsTheOffsets) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bvh_comparison.hpp"
+#include "support/float_tolerance.hpp"
 #include "dancepro/motion/bvh.hpp"
 #include "support/test_paths.hpp"
 
@@ -106,7 +107,8 @@ TEST(InspectTool, RewritesTheFile) {
   const BvhFile original = read_bvh(kDance);
   const BvhFile rewritten = read_bvh(out);
   EXPECT_TRUE(test::same_hierarchy(original, rewritten));
-  EXPECT_LE(test::max_value_difference(original, rewritten), 0.5e-4 + 1e-12);
+  // Tolerance: 4 decimals round by ≤ 0.5e-4; reading the text back rounds once at ≤ 360.
+  EXPECT_LE(test::max_value_difference(original, rewritten), 0.5e-4 + test::rounding_bound(360, {2}, test::kFloat64Roundoff));
   EXPECT_GT(test::max_value_difference(original, rewritten), 0.0);  // 4 decimals, not 6
 }
 

@@ -118,8 +118,14 @@ TEST(JacobianIk, EqualsTheAuthorsDenseSolveSignIncluded) {
     std::vector<Eigen::Quaterniond> dense = fast;
     jacobian_ik_frame(motion.skeleton, targets, motion.root_positions[t], fast);
     dense_authors_ik(motion.skeleton, targets, motion.root_positions[t], dense, 20, 4.0);
+    // Tolerance: both run 20 damped least-squares steps on the same Jacobian, solved two ways;
+    // each step's solution differs by at most the damped system's condition, 1 + (reach/λ)²
+    // (the Jacobian's largest singular value is about the reach, 44 units; λ ≈ 4), times γ of
+    // its 3 · 27 unknowns, at angles ≤ π; the 20 steps add up.
+    const double tolerance = 20 * (1 + (test::kAistppReach / 4.0) * (test::kAistppReach / 4.0)) *
+                             dancepro::test::gamma_n(3 * 27, dancepro::test::kFloat64Roundoff) * 3.14159;
     for (int j = 0; j < n; ++j) {
-      EXPECT_LT((fast[j].coeffs() - dense[j].coeffs()).norm(), 1e-9)
+      EXPECT_LT((fast[j].coeffs() - dense[j].coeffs()).norm(), tolerance)
           << "frame " << t << " joint " << j;
     }
   }
@@ -165,8 +171,11 @@ TEST(JacobianIk, ReproducesTheAuthorsAmateurDances) {
       worst_position = std::max(worst_position, test::max_distance(our_positions, their_positions));
     }
   }
-  // 4 printed decimals of a degree are ±8.7e-7 rad per channel; the amateur README finds
-  // 1.02e-4 units between the authors' own arrays and their read-back BVHs.
+  // Tolerances from the data's precision, not rounding: 4 printed decimals of a degree are
+  // ±8.7e-7 rad per channel, so ≤ 3 · 8.7e-7 = 2.6e-6 rad per joint; with the authors' own
+  // float64 IK summing in another order (far below that), 5e-6. The amateur README finds
+  // 1.02e-4 units between the authors' own arrays and their read-back BVHs; positions add the
+  // angles' 2.6e-6 rad times the 44-unit reach (1.1e-4): 3e-4 covers both.
   RecordProperty("worst_angle_rad", std::to_string(worst_angle));
   RecordProperty("worst_position", std::to_string(worst_position));
   EXPECT_LT(worst_angle, 5e-6);
@@ -203,7 +212,8 @@ TEST(JacobianIk, EndJointsKeepTheirRotations) {
   const Motion solved = jacobian_ik(motion, targets);
   for (int t = 0; t < motion.frames; ++t) {
     for (const int j : {5, 10, 16, 21, 26}) {
-      EXPECT_LT(test::rotation_angle(solved.rotation(t, j), motion.rotation(t, j)), 1e-12);
+      // Exact in fact: the IK never touches a joint that aims nothing; one normalisation at most.
+      EXPECT_LT(test::rotation_angle(solved.rotation(t, j), motion.rotation(t, j)), test::angle_tolerance(1));
     }
     EXPECT_GT(test::rotation_angle(solved.rotation(t, 0), motion.rotation(t, 0)), 1e-6);
   }

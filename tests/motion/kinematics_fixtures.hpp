@@ -15,6 +15,7 @@
 
 #include "dancepro/motion/bvh.hpp"
 #include "dancepro/motion/motion.hpp"
+#include "support/float_tolerance.hpp"
 #include "support/test_paths.hpp"
 
 namespace dancepro::test {
@@ -56,6 +57,43 @@ inline motion::Motion first_frames(const motion::Motion& motion, int frames) {
   out.rotations.resize(static_cast<std::size_t>(out.frames) * motion.joint_count());
   out.root_positions.resize(static_cast<std::size_t>(out.frames));
   return out;
+}
+
+// Float64 tolerances of the kinematics tests (support/float_tolerance.hpp). The kinematics are
+// our own compiled float64 code (SSE2, no FMA contraction, no run-time dispatch), so they give
+// the same bits on every x86-64 CPU, except where glibc's sin, cos, acos or atan2 pick an FMA
+// variant on some CPUs (each within an ulp); the bounds below hold either way.
+//
+// A joint of an FK chain costs a quaternion product (16 products, 12 sums), the rotation of its
+// offset (about 30 operations) and the sum with its parent: 60 roundings at the magnitude of the
+// positions. The AIST++ skeleton is 9 joints deep; its positions stay within |root| + the chain's
+// offsets ≤ 26 + 18 = 44 file units on the shared dances.
+inline constexpr double kFkRoundingsPerJoint = 60;
+inline constexpr int kAistppDepth = 9;
+inline constexpr double kAistppReach = 44;
+
+// |a − b| for two float64 evaluations of positions within `magnitude` that chain `depth` joints.
+constexpr double position_tolerance(double magnitude = kAistppReach, int depth = kAistppDepth) {
+  return reordering_bound(magnitude, {kFkRoundingsPerJoint * depth}, kFloat64Roundoff);
+}
+
+// The angle between two unit quaternions that each chain `steps` rotations (products,
+// conversions or normalisations, each ≤ 60 roundings of a unit component): an error δ in the
+// components turns by about 2δ radians.
+constexpr double angle_tolerance(int steps = kAistppDepth) {
+  return 2 * reordering_bound(1.0, {kFkRoundingsPerJoint * steps}, kFloat64Roundoff);
+}
+
+// Rotations rebuilt from bone directions (rotations_from_directions): a direction is a
+// difference of FK positions over its bone (≥ 0.75 units), so it errs by position_tolerance()
+// over that length; the rotation aimed at it turns by as much, plus one conversion's rounding,
+// and along a chain of 9 joints the errors add. Angles within that; positions within it times
+// the 44-unit reach, plus one FK's bound.
+constexpr double rebuilt_angle_tolerance() {
+  return kAistppDepth * (position_tolerance() / 0.75 + angle_tolerance(1));
+}
+constexpr double rebuilt_position_tolerance() {
+  return rebuilt_angle_tolerance() * kAistppReach + position_tolerance();
 }
 
 inline double max_distance(std::span<const Eigen::Vector3d> a, std::span<const Eigen::Vector3d> b) {

@@ -32,7 +32,9 @@ TEST(KinematicsFullSet, DirectionsGiveBackEverySplitDance) {
     const Motion rebuilt = rotations_from_directions(
         reference, kAistppCanonicalJoints, bone_directions(dance, kAistppCanonicalJoints));
     const double distance = test::max_distance(global_positions(rebuilt), global_positions(dance));
-    EXPECT_LT(distance, 1e-9);
+    // Tolerance: rebuilt_position_tolerance (kinematics_fixtures.hpp); the full set's dances
+    // stay within the val/test set's reach (AIST++ capture volume).
+    EXPECT_LT(distance, test::rebuilt_position_tolerance());
     worst = std::max(worst, distance);
   }
   EXPECT_EQ(frames, 860330);  // DESIGN §3.2

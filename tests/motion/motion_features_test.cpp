@@ -30,6 +30,8 @@ TEST(MotionFeatures, HandDerivedSequence) {
   ASSERT_EQ(f.size(), 4u * kMotionFeatureChannels);
   const double vx[] = {1, 1, 3, 0}, vy[] = {0, 0, 2, 2}, ax[] = {0, 0, 2, 3}, ay[] = {0, 0, 2, 0};
   for (int t = 0; t < 4; ++t) {
+    // Within 4 ulps: a difference of two positions and a division by the largest such, against
+    // the same quotient formed by hand.
     EXPECT_DOUBLE_EQ(at(f, t, 2, 0, 0), vx[t] / 3) << t;
     EXPECT_DOUBLE_EQ(at(f, t, 2, 1, 0), vy[t] / 3) << t;
     EXPECT_DOUBLE_EQ(at(f, t, 2, 0, 1), ax[t] / 3) << t;

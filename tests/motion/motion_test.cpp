@@ -41,14 +41,18 @@ TEST(MotionFromBvh, ZyxChannelsGiveQzQyQx) {
           Eigen::AngleAxisd(v[0] * kDegree, Eigen::Vector3d::UnitZ()) *
           Eigen::AngleAxisd(v[1] * kDegree, Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(v[2] * kDegree, Eigen::Vector3d::UnitX());
-      EXPECT_LT((motion.rotation(t, j).coeffs() - expected.coeffs()).norm(), 1e-14);
+      // Tolerance: three axis rotations (degrees to radians, sin and cos of the half angles)
+      // and two products, in two orders of evaluation: 3 conversion steps at unit components.
+      EXPECT_LT((motion.rotation(t, j).coeffs() - expected.coeffs()).norm(), test::angle_tolerance(3));
     }
   }
 }
 
 TEST(MotionFromBvh, RootTrackAndRateComeFromTheFile) {
   const Motion motion = motion_from_bvh(parse_bvh(kMixedChannels));
-  EXPECT_NEAR(motion.fps, 120, 1e-4);  // Frame Time 0.008333333
+  // Tolerance from the file: Frame Time 0.008333333 is 1/120 to 9 decimals (±0.5e-9 s), so the
+  // rate is 120 within 120² · 0.5e-9 ≈ 7.2e-6 (and one division's rounding).
+  EXPECT_NEAR(motion.fps, 120, 120.0 * 120.0 * 0.5e-9 + test::rounding_bound(120, {1}, test::kFloat64Roundoff));
   EXPECT_EQ(motion.root_positions[0], Eigen::Vector3d(10, 20, 30));
   EXPECT_EQ(motion.root_positions[1], Eigen::Vector3d(11, 21, 31));
 }
@@ -57,9 +61,10 @@ TEST(MotionFromBvh, AnyChannelOrderIsTheProductInFileOrder) {
   const Motion motion = motion_from_bvh(parse_bvh(kMixedChannels));
   const Eigen::Quaterniond mid =
       quaternion_from_euler(Eigen::Vector3d(10, 20, 30) * kDegree, EulerOrder::XZY);
-  EXPECT_LT((motion.rotation(0, 1).coeffs() - mid.coeffs()).norm(), 1e-14);
+  // Tolerance: the same three axis rotations composed in another order of evaluation.
+  EXPECT_LT((motion.rotation(0, 1).coeffs() - mid.coeffs()).norm(), test::angle_tolerance(3));
   const Eigen::Quaterniond tip = axis_rotation(1, 45 * kDegree);
-  EXPECT_LT((motion.rotation(0, 2).coeffs() - tip.coeffs()).norm(), 1e-14);
+  EXPECT_LT((motion.rotation(0, 2).coeffs() - tip.coeffs()).norm(), test::angle_tolerance(3));
 }
 
 TEST(MotionFromBvh, RejectsSeveralRoots) {
@@ -81,7 +86,10 @@ TEST(BvhFromMotion, RoundTripKeepsEverySharedDance) {
     for (std::size_t i = 0; i < motion.rotations.size(); ++i) {
       worst = std::max(worst, test::rotation_angle(motion.rotations[i], again.rotations[i]));
     }
-    EXPECT_LT(worst, 1e-12);
+    // Tolerance: quaternion → Euler (atan2, asin) → quaternion, each ≤ 3 steps of unit
+    // components' rounding; near gimbal lock the split of the outer angles is ill-conditioned
+    // but the rotation they compose is not.
+    EXPECT_LT(worst, test::angle_tolerance(6));
     EXPECT_EQ(again.root_positions, motion.root_positions);
   }
 }
@@ -96,9 +104,12 @@ TEST(BvhFromMotion, WritesContinuousAnglesAcrossTheWrap) {
   for (int t = 0; t < 40; ++t) motion.rotation(t, 0) = axis_rotation(2, (150.0 + 2 * t) * kDegree);
   const BvhFile written = bvh_from_motion(motion, layout);
   for (int t = 0; t < 40; ++t) {
-    EXPECT_NEAR(written.frame(t)[3], 150.0 + 2 * t, 1e-9) << "frame " << t;  // Zrotation
-    EXPECT_NEAR(written.frame(t)[4], 0, 1e-9);
-    EXPECT_NEAR(written.frame(t)[5], 0, 1e-9);
+    // Tolerance: an angle through a quaternion and back (degrees: 180/π times the radians'
+    // rounding), ≤ 6 steps at 1, times 180/π, at angles ≤ 230°.
+    const double degrees = test::angle_tolerance(6) * 180 / std::numbers::pi * 4;
+    EXPECT_NEAR(written.frame(t)[3], 150.0 + 2 * t, degrees) << "frame " << t;  // Zrotation
+    EXPECT_NEAR(written.frame(t)[4], 0, degrees);
+    EXPECT_NEAR(written.frame(t)[5], 0, degrees);
   }
 }
 
@@ -113,11 +124,13 @@ TEST(BvhFromMotion, KeepsPartialRotationChannelsAndRestOffsets) {
     EXPECT_EQ(written.frame(t)[8], 0);
   }
   // Tip's single Yrotation comes back, turned by 360° where that is nearer the previous frame.
-  EXPECT_NEAR(written.frame(0)[12], 45, 1e-9);
-  EXPECT_NEAR(written.frame(1)[12], 190, 1e-9);
+  // Tolerances: as above, an angle through a quaternion and back, in degrees.
+  const double degrees = test::angle_tolerance(6) * 180 / std::numbers::pi * 4;
+  EXPECT_NEAR(written.frame(0)[12], 45, degrees);
+  EXPECT_NEAR(written.frame(1)[12], 190, degrees);
   const Motion again = motion_from_bvh(written);
   for (std::size_t i = 0; i < motion.rotations.size(); ++i) {
-    EXPECT_LT(test::rotation_angle(motion.rotations[i], again.rotations[i]), 1e-12);
+    EXPECT_LT(test::rotation_angle(motion.rotations[i], again.rotations[i]), test::angle_tolerance(6));
   }
 }
 

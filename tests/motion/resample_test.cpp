@@ -51,8 +51,10 @@ TEST(Resample, InBetweenFramesSlerpAlongTheShorterArc) {
   const Motion doubled = resample(motion, 120);
   ASSERT_EQ(doubled.frames, 3);
   for (int j = 0; j < motion.joint_count(); ++j) {
-    EXPECT_NEAR(doubled.rotation(1, j).norm(), 1, 1e-15);
-    EXPECT_LT(test::rotation_angle(doubled.rotation(1, j), axis_rotation(1, 30 * degree)), 1e-12);
+    // Tolerances: slerp of two unit quaternions (a dot product, an acos, two sines and their
+    // quotients, a sum) is unit and at 30° within ≤ 3 steps of rounding at 1.
+    EXPECT_NEAR(doubled.rotation(1, j).norm(), 1, test::angle_tolerance(3));
+    EXPECT_LT(test::rotation_angle(doubled.rotation(1, j), axis_rotation(1, 30 * degree)), test::angle_tolerance(3));
   }
   EXPECT_EQ(doubled.root_positions[1], Eigen::Vector3d(1, 2, -3));
 }

@@ -34,7 +34,9 @@ TEST(RotationsFromDirections, ReproducesEverySharedDanceFromAnyReference) {
     const auto directions = bone_directions(motion, kAistppCanonicalJoints);
     const Motion rebuilt =
         rotations_from_directions(flattened(motion), kAistppCanonicalJoints, directions);
-    EXPECT_LT(test::max_distance(global_positions(rebuilt), global_positions(motion)), 1e-9);
+    // Tolerance: rebuilt_position_tolerance (kinematics_fixtures.hpp), far inside the issue's
+    // 1e-3 bone lengths.
+    EXPECT_LT(test::max_distance(global_positions(rebuilt), global_positions(motion)), test::rebuilt_position_tolerance());
   }
 }
 
@@ -48,6 +50,9 @@ TEST(RotationsFromDirections, BvhRoundTripOfEverySharedDance) {
         motion, kAistppCanonicalJoints, bone_directions(motion, kAistppCanonicalJoints));
     const Motion read_back =
         motion_from_bvh(parse_bvh(format_bvh(bvh_from_motion(rebuilt, original)), path.string()));
+    // The acceptance (a requirement): 1e-3 of the shortest bone. The 6 printed decimals
+    // move each Euler angle by ≤ 0.5e-6°, ≤ 2.6e-8 rad a joint, 1e-5 units over 9 joints of the
+    // 44-unit reach, 75 times inside it.
     EXPECT_LT(test::max_distance(global_positions(read_back), global_positions(motion)),
               1e-3 * shortest_bone(motion));
   }
@@ -65,14 +70,15 @@ TEST(RotationsFromDirections, KeepsTheReferenceTwistOfASingleChildJoint) {
     twisted.rotation(t, 19) = twisted.rotation(t, 19) * twist;
     twisted.rotation(t, 20) = twist.inverse() * twisted.rotation(t, 20);
   }
-  ASSERT_LT(test::max_distance(global_positions(twisted), global_positions(source)), 1e-12);
+  // Tolerance: the twist and untwist add two quaternion products at one joint: one FK's bound.
+  ASSERT_LT(test::max_distance(global_positions(twisted), global_positions(source)), test::position_tolerance());
   const auto directions = bone_directions(source, kAistppCanonicalJoints);
   for (const Motion* reference : {&source, static_cast<const Motion*>(&twisted)}) {
     const Motion rebuilt =
         rotations_from_directions(*reference, kAistppCanonicalJoints, directions);
     for (int t = 0; t < rebuilt.frames; ++t) {
       for (int j = 0; j < rebuilt.joint_count(); ++j) {
-        EXPECT_LT(test::rotation_angle(rebuilt.rotation(t, j), reference->rotation(t, j)), 1e-9)
+        EXPECT_LT(test::rotation_angle(rebuilt.rotation(t, j), reference->rotation(t, j)), test::rebuilt_angle_tolerance())
             << "frame " << t << " joint " << j;
       }
     }
@@ -88,11 +94,12 @@ TEST(RotationsFromDirections, JointsThatAimNothingKeepTheReference) {
                                                    bone_directions(source, kAistppCanonicalJoints));
   for (const int j : {5, 10, 16, 21, 26}) {
     for (int t = 0; t < rebuilt.frames; ++t) {
-      EXPECT_LT(test::rotation_angle(rebuilt.rotation(t, j), reference.rotation(t, j)), 1e-12);
+      // Exact in fact: these rotations are the reference's, normalised at most.
+      EXPECT_LT(test::rotation_angle(rebuilt.rotation(t, j), reference.rotation(t, j)), test::angle_tolerance(1));
     }
   }
   EXPECT_LT(test::max_distance(root_relative_positions(rebuilt), root_relative_positions(source)),
-            1e-9);
+            test::rebuilt_position_tolerance());
   EXPECT_EQ(rebuilt.root_positions, reference.root_positions);
 }
 
@@ -111,9 +118,9 @@ TEST(RotationsFromDirections, SkippedJointsTakeOnlyWhatTheFitMisses) {
                                                    bone_directions(source, kAistppCanonicalJoints));
   for (int t = 0; t < rebuilt.frames; ++t) {
     for (const int j : skipped) {
-      EXPECT_LT(test::rotation_angle(rebuilt.rotation(t, j), reference.rotation(t, j)), 1e-9);
+      EXPECT_LT(test::rotation_angle(rebuilt.rotation(t, j), reference.rotation(t, j)), test::rebuilt_angle_tolerance());
     }
-    EXPECT_LT(test::rotation_angle(rebuilt.rotation(t, 0), source.rotation(t, 0)), 1e-9);
+    EXPECT_LT(test::rotation_angle(rebuilt.rotation(t, 0), source.rotation(t, 0)), test::rebuilt_angle_tolerance());
   }
 }
 
@@ -161,7 +168,7 @@ TEST(RotationsFromDirections, WorksWhereSkippedJointsHaveLength) {
       select_canonical(root_relative_positions(source), skeleton.joint_count(), canonical);
   const auto got =
       select_canonical(root_relative_positions(rebuilt), skeleton.joint_count(), canonical);
-  EXPECT_LT(test::max_distance(got, want), 1e-9);
+  EXPECT_LT(test::max_distance(got, want), test::rebuilt_position_tolerance());
 }
 
 TEST(RotationsFromDirections, RejectsAFrameCountMismatch) {

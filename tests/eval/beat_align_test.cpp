@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/float_tolerance.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -42,6 +44,8 @@ TEST(GaussianFilterReflect, MatchesScipyGaussianFilter1d) {
   const std::vector<double> sigma4 = {2.91948343, 2.95023502, 3.0, 3.04976498, 3.08051657};
   const auto y1 = gaussian_filter_reflect(x, 1.0);
   const auto y4 = gaussian_filter_reflect(x, 4.0);  // radius 16 > length: repeated reflection
+  // Tolerance: scipy's documentation prints 8 decimals (±0.5e-8); our float64 filter of
+  // values ≤ 5 rounds ~40 times (|error| ≤ 40 · 1.1e-16 · 5).
   for (std::size_t i = 0; i < x.size(); ++i) {
     EXPECT_NEAR(y1[i], sigma1[i], 1e-8);
     EXPECT_NEAR(y4[i], sigma4[i], 1e-8);
@@ -82,21 +86,26 @@ TEST(MotionBeats, AverageOrSumOverTheSelectedJointsOnly) {
 
 TEST(BeatAlignScore, IsOneWhenEveryMusicBeatHasAMotionBeat) {
   const std::vector<int> beats = {10, 40, 70};
-  EXPECT_DOUBLE_EQ(beat_align_score(beats, beats, 100), 1.0);
+  EXPECT_DOUBLE_EQ(beat_align_score(beats, beats, 100), 1.0);  // exp(0) = 1, a mean of ones
 }
 
 TEST(BeatAlignScore, DecaysAsAGaussianOfTheOffset) {
   const std::vector<int> music = {10, 40};
   const std::vector<int> motion = {13, 40};
   // σ = 3: an offset of 3 frames scores exp(−9/18).
-  EXPECT_NEAR(beat_align_score(music, motion, 100), (std::exp(-0.5) + 1.0) / 2, 1e-12);
+  // Tolerance: the same exp and mean, perhaps another glibc exp variant (≤ 1 ulp): 4 roundings
+  // at 1 in float64.
+  EXPECT_NEAR(beat_align_score(music, motion, 100), (std::exp(-0.5) + 1.0) / 2,
+              dancepro::test::reordering_bound(1.0, {4}, dancepro::test::kFloat64Roundoff));
 }
 
 TEST(BeatAlignScore, BailandoAveragesOverMusicBeatsAndAistOverMotionBeats) {
   const std::vector<int> music = {10};
   const std::vector<int> motion = {10, 40};
   EXPECT_DOUBLE_EQ(beat_align_score(music, motion, 100, BeatAlignVariant::Bailando), 1.0);
-  EXPECT_NEAR(beat_align_score(music, motion, 100, BeatAlignVariant::Aist), (1.0 + std::exp(-900.0 / 18)) / 2, 1e-12);
+  // Tolerance: as above, 4 float64 roundings at 1.
+  EXPECT_NEAR(beat_align_score(music, motion, 100, BeatAlignVariant::Aist), (1.0 + std::exp(-900.0 / 18)) / 2,
+              dancepro::test::reordering_bound(1.0, {4}, dancepro::test::kFloat64Roundoff));
 }
 
 TEST(BeatAlignScore, BailandoIgnoresMusicBeatsPastTheSpeedSamples) {

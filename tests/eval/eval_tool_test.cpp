@@ -37,7 +37,8 @@ TEST(EvalTool, PrintsAndWritesTheUntouchedInputMetricsOfAmateurVal) {
   const auto report = nlohmann::json::parse(std::ifstream(json_path));
   const auto& reference = test::amateur_val_reference();
   const double fid_k = reference["fid_k"]["amateur80_vs_proval20"]["21joints"]["gt_norm"];
-  EXPECT_NEAR(report["metrics"]["fid_k"].get<double>(), fid_k, 5e-6 * fid_k);  // see untouched_input_test.cpp
+  // kFidRelative of untouched_input_test.cpp: scipy's sqrtm against ours, a fixed difference.
+  EXPECT_NEAR(report["metrics"]["fid_k"].get<double>(), fid_k, 5e-6 * fid_k);
   EXPECT_EQ(report["dances"].size(), 80u);
   EXPECT_EQ(report["options"]["fid_g"], false);
 }

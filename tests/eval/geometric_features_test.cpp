@@ -66,6 +66,7 @@ TEST(GeometricFeatures, AveragesOverTheFramesAfterTheFirst) {
   // The root moves fast on 1 of the 4 frame steps.
   std::vector<Vector3d> p = clip(standing_pose(), 5);
   for (std::size_t k = 2 * kSmplJointCount; k < p.size(); ++k) p[k] += Vector3d(0.01, 0, 0);
+  // Within 4 ulps (here and below): small binary fractions and one division or root at most.
   EXPECT_DOUBLE_EQ(features(p)[kRootFast], 0.25);
 }
 

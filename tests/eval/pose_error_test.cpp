@@ -30,6 +30,7 @@ TEST(PoseError, AveragesTheEuclideanDistanceOverFramesAndJoints) {
   other[1] += Vector3d(3, 4, 0);  // frame 0, joint 1: distance 5
   other[5] += Vector3d(0, 0, 2);  // frame 1, joint 2: distance 2
   EXPECT_EQ(pose_error_per_frame(kPoses, other, 3, kAllJoints), (std::vector<double>{5.0 / 3, 2.0 / 3}));
+  // Within 4 ulps (here and below): small binary fractions and one division or root at most.
   EXPECT_DOUBLE_EQ(pose_error(kPoses, other, 3, kAllJoints), 7.0 / 6);
 }
 
@@ -49,6 +50,8 @@ TEST(PoseError, IsUnchangedWhenBothMotionsAreTranslated) {
   std::vector<Vector3d> other = kPoses;
   other[2] += Vector3d(1, 1, 1);
   const Vector3d shift(-7, 2, 30);
+  // Tolerance: the shift (≤ 31 units) rounds each coordinate once (u · 31 · 2 per difference),
+  // and the distances' roots and mean a few times at ≤ 2: 1e-12 is above 6 · 1.1e-16 · 31.
   EXPECT_NEAR(pose_error(translated(kPoses, shift), translated(other, shift), 3, kAllJoints),
               pose_error(kPoses, other, 3, kAllJoints), 1e-12);
 }

@@ -44,6 +44,8 @@ TEST(SmplJointMap, LegLengthScaleOfAistppIsAboutSixCentimetresPerUnit) {
   const motion::Skeleton skeleton = aistpp_skeleton();
   const double scale =
       smpl_scale_by_leg_length(motion::canonical_bone_lengths(skeleton, motion::kAistppCanonicalJoints));
+  // Tolerance: the printed constants' precision (±0.5e-5 of the SMPL leg, ±0.5e-4 of the AIST++
+  // one): the quotient is known to about 6e-7, and 1e-5 keeps a margin for the leg's sum.
   EXPECT_NEAR(scale, 0.81291 / 13.7347, 1e-5);
 }
 

@@ -14,6 +14,7 @@ namespace {
 TEST(Summary, GivesMeanMinMedianMaxAndCount) {
   const std::vector<double> values = {4.0, 1.0, 7.0, 2.0, 6.0};
   const Summary s = summarize(values);
+  // Within 4 ulps (here and below): small binary fractions and one division or root at most.
   EXPECT_DOUBLE_EQ(s.mean, 4.0);
   EXPECT_DOUBLE_EQ(s.min, 1.0);
   EXPECT_DOUBLE_EQ(s.median, 4.0);

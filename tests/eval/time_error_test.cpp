@@ -25,6 +25,7 @@ TEST(TimeError, IsZeroForIdenticalIndices) {
 TEST(TimeError, IsTheMeanAbsoluteIndexDifference) {
   const std::vector<double> predicted = {0.0, 1.0, 2.0, 3.0};
   const std::vector<double> truth = {0.5, 1.0, 3.0, 1.0};
+  // Within 4 ulps: halves and integers summed exactly, one division by 4.
   EXPECT_DOUBLE_EQ(time_error(predicted, truth), (0.5 + 0.0 + 1.0 + 2.0) / 4);
   EXPECT_EQ(time_error_per_frame(predicted, truth), (std::vector<double>{0.5, 0.0, 1.0, 2.0}));
 }
@@ -93,6 +94,8 @@ TEST(TimeError, ReproducesTheUntouchedInputReferenceOnAmateurVal) {
     const std::string name = item["name"];
     const auto gt = io::read_npy(folder / (name + ".gt_index.npy")).to<double>();
     const double te = time_error(identity_alignment(static_cast<std::int64_t>(gt.size())), gt);
+    // Tolerance: a mean of |j − gt[j]| (positive, ≤ 100) over ≤ 2,878 frames in float64, in
+    // numpy's pairwise order and ours: γ_2878 · 100 ≈ 3e-11 at most.
     EXPECT_NEAR(te, item["time_error"].get<double>(), 1e-9) << name;
     per_dance.push_back(te);
     frames.push_back(static_cast<std::int64_t>(gt.size()));
@@ -100,11 +103,12 @@ TEST(TimeError, ReproducesTheUntouchedInputReferenceOnAmateurVal) {
   ASSERT_EQ(per_dance.size(), 80u);
   const auto& overall = metrics["overall"]["time_error"];
   const Summary s = summarize(per_dance);
+  // Tolerance: as above, and a mean of 80 such values.
   EXPECT_NEAR(s.mean, overall["mean"].get<double>(), 1e-9);
   EXPECT_NEAR(s.min, overall["min"].get<double>(), 1e-9);
   EXPECT_NEAR(s.median, overall["median"].get<double>(), 1e-9);
   EXPECT_NEAR(s.max, overall["max"].get<double>(), 1e-9);
-  EXPECT_NEAR(s.mean, 23.63, 0.005);  // DESIGN §6.7, as published there
+  EXPECT_NEAR(s.mean, 23.63, 0.005);  // DESIGN §6.7, as published there: half the last digit
   EXPECT_NEAR(pool(per_dance, frames, Pooling::Frames),
               metrics["overall"]["time_error_framepooled"].get<double>(), 1e-9);
 }

@@ -15,8 +15,12 @@ namespace dancepro::eval {
 namespace {
 
 // Agreement with the reference, which ran the authors' loader and FK (numpy, float64) on the same
-// files. TimeError needs no FK and is exact up to summation order; PoseError differs by the FK's
-// operation order only (observed between 1e−10 and 1e−9 relative).
+// files. Our side is our compiled float64 code, the same bits on every x86-64 CPU (but for
+// glibc's sin/cos, within an ulp), so these bound a fixed difference between two algorithms,
+// not a CPU's rounding. TimeError needs no FK: |j − gt[j]| summed over ≤ 2,878 frames, positive
+// terms, so exact to γ_2878 ≈ 3.2e-13 relative in either order. PoseError differs by the FK's
+// operation order and the authors' degree-to-radian and Euler-matrix formulas (between 1e−10 and
+// 1e−9 relative on these files).
 constexpr double kTimeErrorRelative = 1e-12;
 constexpr double kPoseErrorRelative = 1e-9;
 // scipy's sqrtm of the singular product Σ_g Σ_r (rank ≤ 19 of 63) keeps round-off in its null
@@ -67,7 +71,8 @@ TEST(UntouchedInput, DefaultsReproduceTheAmateurValReference) {
   expect_relative(m.time_error, overall["time_error"]["mean"], kTimeErrorRelative, "TimeError");
   expect_relative(m.pose_error, overall["pose_error_rootrel_21"]["mean"].get<double>() * 21 / 20, kPoseErrorRelative,
                   "PoseError");
-  EXPECT_NEAR(m.time_error, 23.63, 0.005);  // DESIGN §6.7 as printed
+  // DESIGN §6.7 as printed: half the last printed digit.
+  EXPECT_NEAR(m.time_error, 23.63, 0.005);
   EXPECT_NEAR(m.pose_error, 3.315, 0.0005);
   expect_relative(m.fid_k, reference()["fid_k"]["amateur80_vs_proval20"]["21joints"]["gt_norm"], kFidRelative, "FID_k");
   EXPECT_TRUE(m.fid_k_unscalable.empty());
@@ -93,7 +98,7 @@ TEST(UntouchedInput, GlobalPoseErrorIsTheReferenceValuePerDanceAndPooled) {
   for (std::size_t i = 0; i < m.dances.size(); ++i)
     expect_relative(m.dances[i].pose_error, items[i]["pose_error"], kPoseErrorRelative, m.dances[i].name);
   expect_relative(m.pose_error, reference()["overall"]["pose_error"]["mean"], kPoseErrorRelative, "PoseError");
-  EXPECT_NEAR(m.pose_error, 3.417, 0.0005);
+  EXPECT_NEAR(m.pose_error, 3.417, 0.0005);  // as printed: half the last digit
 
   options.pooling = Pooling::Frames;
   const UntouchedInputMetrics pooled = evaluate_untouched_input(amateur_val(), options);
@@ -109,7 +114,7 @@ TEST(UntouchedInput, UnionNormalisedFidKIsTheReferenceValue) {
   const UntouchedInputMetrics m = evaluate_untouched_input(amateur_val(), options);
   expect_relative(m.fid_k, reference()["fid_k"]["amateur80_vs_proval20"]["21joints"]["union_norm"], kFidRelative,
                   "FID_k");
-  EXPECT_NEAR(m.fid_k, 7.56, 0.005);
+  EXPECT_NEAR(m.fid_k, 7.56, 0.005);  // as printed: half the last digit
 }
 
 TEST(UntouchedInput, FidKOfEachCopyAgainstTheTwentyProfessionalsIsTheReference) {
@@ -133,6 +138,9 @@ TEST(UntouchedInput, FidGFlagsRelationsThatNoProfessionalShows) {
   const UntouchedInputMetrics m = evaluate_untouched_input(amateur_val());
   EXPECT_EQ(m.fid_g_unscalable, (std::vector<int>{27, 28, 29, 30}));
   EXPECT_GT(m.fid_g, 1e10);
+  // Tolerance: both constants are printed to 5 and 6 significant digits (±0.5e-5, ±0.5e-4):
+  // their quotient 0.0592 is known to ±(0.5e-5/13.73 + 0.0592 · 0.5e-4/13.73) ≈ 6e-7; 1e-5 is
+  // the leg length's own rounding (the scale is computed from the file's bones).
   EXPECT_NEAR(m.smpl_metres_per_unit, 0.81291 / 13.7347, 1e-5);
   UntouchedInputOptions options;
   options.fid_normalisation = FeatureNormalisation::Union;

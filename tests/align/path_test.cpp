@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/float_tolerance.hpp"
+
 #include "dancepro/align/dtw.hpp"
 #include "dancepro/io/error.hpp"
 #include "golden_dtw.hpp"
@@ -51,7 +53,12 @@ TEST(Path, ColumnNormalisedColumnsAverageTheirMotionFrames) {
 TEST(Path, ColumnNormalisedColumnsSumToOneOnAGoldenPath) {
   const nlohmann::json golden_case = test::golden_dtw_case("int012_300x280");
   const PathMatrixF w = path_matrix(test::golden_path(golden_case["path"]), 300, 280);
-  for (Eigen::Index j = 0; j < w.cols(); ++j) EXPECT_NEAR(w.col(j).sum(), 1.0f, 1e-6f) << j;
+  // Tolerance: a column's count entries 1/count, each rounded once (u of 1 in all), and their
+  // float32 sum (count roundings at most, at 1).
+  for (Eigen::Index j = 0; j < w.cols(); ++j) {
+    const double count = static_cast<double>((w.col(j).array() > 0).count());
+    EXPECT_NEAR(w.col(j).sum(), 1.0f, dancepro::test::rounding_bound(1.0, {1, count})) << j;
+  }
 }
 
 TEST(Path, MeanRowPerColumnIsTheMidpointOfEachColumnsRun) {
@@ -68,7 +75,10 @@ TEST(Path, MeanRowPerColumnMatchesTheColumnNormalisedMatrix) {
   for (Eigen::Index j = 0; j < w.cols(); ++j) {
     double expected = 0;
     for (Eigen::Index i = 0; i < w.rows(); ++i) expected += static_cast<double>(i) * w(i, j);
-    EXPECT_NEAR(mean[static_cast<std::size_t>(j)], expected, 1e-5) << j;
+    // Tolerance: the midpoint first + (count − 1)/2 is exact; `expected` sums rows i < 300
+    // times the float32 weight 1/count, rounded once (u relative), so it is the mean within
+    // u · 299 (the double sum adds ~1e-14).
+    EXPECT_NEAR(mean[static_cast<std::size_t>(j)], expected, dancepro::test::rounding_bound(299, {1})) << j;
   }
 }
 

@@ -1,6 +1,8 @@
 #include "dancepro/augment/augment_dance.hpp"
 
 #include <gtest/gtest.h>
+
+#include "support/float_tolerance.hpp"
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -61,15 +63,20 @@ TEST(AugmentDance, TheAuthorsStreamAndQuirksRemakeTheAuthorsAmateur) {
     auto stream = UniformStream::numpy_seeded(item["seed"].get<std::uint32_t>());
     const auto pro = professional(kDance);
     const auto amateur = augment_dance(pro, config, stream);
+    // Tolerances: the manifest prints shifts and weights to 6 decimals (±0.5e-6), and ours
+    // are float64 values of a tanh (≤ 50 frames: a few roundings at 50).
+    const double printed = 0.5e-6 + dancepro::test::rounding_bound(50, {4}, dancepro::test::kFloat64Roundoff);
     for (std::size_t n = 0; n < amateur.keys.frames.size(); ++n) {
-      EXPECT_NEAR(amateur.shifts[n], item["keypoint_shifts"][n].get<double>(), 5e-7);
+      EXPECT_NEAR(amateur.shifts[n], item["keypoint_shifts"][n].get<double>(), printed);
       for (int j = 0; j < 27; ++j)
-        EXPECT_NEAR(amateur.key_weights[n * 27 + j], item["keypoint_weights"][n][j].get<double>(), 5e-7);
+        EXPECT_NEAR(amateur.key_weights[n * 27 + j], item["keypoint_weights"][n][j].get<double>(), printed);
     }
     EXPECT_EQ(amateur.hemisphere_flips, item["lerp_sign_flip_frames"].get<int>());
     const auto gt = io::read_npy(test::shared_dir() / "data/amateur_val" /
                                  item["gt_index"].get<std::string>()).to<double>();
     ASSERT_EQ(gt.size(), amateur.gt_index.size());
+    // Tolerance: the same float64 inverse warp as the authors', in another order of operations
+    // at frame numbers < 720 (a few roundings, 1e-13); 1e-9 keeps their float64 matrix() route.
     for (std::size_t j = 0; j < gt.size(); ++j) ASSERT_NEAR(amateur.gt_index[j], gt[j], 1e-9) << j;
 
     // Their file holds Euler angles at 4 decimals of their IK's output; ours goes through our IK.
@@ -77,7 +84,11 @@ TEST(AugmentDance, TheAuthorsStreamAndQuirksRemakeTheAuthorsAmateur) {
     const auto ours = motion::global_positions(amateur.motion);
     const double pe = eval::pose_error(ours, theirs, pro.joint_count(), canonical_bone_joints());
     RecordProperty("mean_position_difference", std::to_string(pe));
-    EXPECT_LT(pe, 1e-3);  // measured 4.8e-5: the 4-decimal rounding of their file
+    // Tolerance from their file's precision: 4 decimals of a degree (±8.7e-7 rad) per channel,
+    // 3 channels a joint, along chains of 9 joints of the 44-unit reach: 9 · 3 · 8.7e-7 · 44 ≈
+    // 1.0e-3 at most (their positions and ours differ by that rounding, our IK's own being far
+    // smaller).
+    EXPECT_LT(pe, 9 * 3 * (0.5e-4 * 3.14159 / 180) * 44);
     return;
   }
   FAIL() << kDance << " copy 2 not in the manifest";
@@ -124,6 +135,9 @@ TEST(AugmentDance, UnitWeightsAndZeroShiftsGiveTheInputBack) {
   const auto a = motion::global_positions(amateur.motion), b = motion::global_positions(pro);
   double worst = 0;
   for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, (a[i] - b[i]).norm());
+  // Not a rounding bound: IK from the professional's own positions stops after its iterations
+  // at the damped solver's residual, a few 1e-7 units (not an exact zero), so 1e-6 of the
+  // 44-unit reach; float64 rounding adds ~1e-12.
   EXPECT_LT(worst, 1e-6);
 }
 
@@ -138,6 +152,9 @@ TEST(AugmentDance, WarpingTheAmateurByItsGroundTruthGivesTheProfessionalBack) {
     const auto back = sample_frames(amateur.motion, amateur.gt_index, RotationBlend::Slerp);
     const double pe = eval::pose_error(motion::root_relative_positions(back),
                                        motion::root_relative_positions(pro), pro.joint_count(), joints);
+    // Not a rounding bound: sampling the warped frames back at fractional sources interpolates
+    // twice (slerp of slerps), which differs from the original by the poses' curvature between
+    // frames, a few hundredths of a unit; 0.05 against the untouched copy's ≥ 0.5 (below).
     EXPECT_LE(pe, 0.05) << "seed " << seed;
     const double untouched = eval::pose_error(motion::root_relative_positions(amateur.motion),
                                               motion::root_relative_positions(pro), pro.joint_count(), joints);

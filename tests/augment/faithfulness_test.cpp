@@ -116,6 +116,9 @@ TEST(Faithfulness, DefaultConfigLandsWithinFifteenPercentOfTheAuthorsSet) {
   RecordProperty("pose_error", std::to_string(m.pose_error));
   RecordProperty("pose_error_global", std::to_string(m.pose_error_global));
   RecordProperty("fid_k", std::to_string(m.fid_k));
+  // Not rounding bounds: another random stream gives another sample of copies, whose means over
+  // 80 copies spread by about 1/√80 of the per-copy spread (~0.5 of the mean): ±5.6%; 15% is
+  // close to 3 of those.
   EXPECT_NEAR(m.time_error, kTimeError, 0.15 * kTimeError);
   EXPECT_NEAR(m.pose_error, kPoseError, 0.15 * kPoseError);
   EXPECT_NEAR(m.pose_error_global, kPoseErrorGlobal, 0.15 * kPoseErrorGlobal);
@@ -131,6 +134,8 @@ TEST(Faithfulness, AuthorsStreamAndQuirksRemakeTheAuthorsSet) {
   const auto m = measure(config);
   report("quirks: authors, rng: numpy, seed 0 (the authors' seeds)", m);
   RecordProperty("fid_k", std::to_string(m.fid_k));
+  // The authors' seeds remake their copies: DESIGN's printed values, ± half the last digit
+  // (twice that for TimeError, whose last copy's floored gt value moves it by < 0.005).
   EXPECT_NEAR(m.time_error, kTimeError, 0.01);
   EXPECT_NEAR(m.pose_error, kPoseError, 0.005);
   EXPECT_NEAR(m.pose_error_global, kPoseErrorGlobal, 0.005);

@@ -1,6 +1,10 @@
 #include "dancepro/augment/ground_truth.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "support/float_tolerance.hpp"
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -26,7 +30,9 @@ double warp(double t) {
 
 TEST(GtIndex, IsTheInverseOfTheWarp) {
   const auto g = gt_index(kKeys, kKnots, 480);
-  for (int j = 0; j < 480; ++j) ASSERT_NEAR(warp(g[j]), j, 1e-9) << j;
+  // Tolerance: the inverse and the warp are each one piecewise-linear float64 step at frame
+  // numbers < 480; the warp's slope (≤ 2 for these knots) carries the inverse's error.
+  for (int j = 0; j < 480; ++j) ASSERT_NEAR(warp(g[j]), j, 3 * dancepro::test::rounding_bound(480, {8}, dancepro::test::kFloat64Roundoff)) << j;
   EXPECT_EQ(g.front(), 0);
   EXPECT_EQ(g.back(), 479);
   for (int j = 1; j < 480; ++j) ASSERT_LT(g[j - 1], g[j]);
@@ -54,9 +60,18 @@ TEST(GtIndex, MatchesTheAuthorsFilesFromTheirKeysAndShifts) {
     const auto ours = gt_index(keys, knots, frames);
     const auto theirs = gt_index_authors(warp_sources(keys, knots, frames, Quirks::Authors));
     ASSERT_EQ(expected.size(), ours.size());
+    // Tolerance: the knots are rebuilt from 6-decimal shifts (±0.5e-6 each); the inverse warp
+    // between two knots moves by at most its slope, (k_{n+1} − k_n) / (k'_{n+1} − k'_n), per
+    // knot moved, so by 2 · 0.5e-6 · the steepest segment's slope, plus float64 rounding at the
+    // frame numbers (the authors' matrix route too).
+    double steepest = 0;
+    for (std::size_t n = 0; n + 1 < keys.size(); ++n)
+      steepest = std::max(steepest, (keys[n + 1] - keys[n]) / (knots[n + 1] - knots[n]));
+    const double tolerance =
+        2 * 0.5e-6 * steepest + dancepro::test::rounding_bound(frames, {16}, dancepro::test::kFloat64Roundoff);
     for (int j = 0; j + 1 < frames; ++j) {
-      ASSERT_NEAR(ours[j], expected[j], 1e-5) << item["name"] << " frame " << j;
-      ASSERT_NEAR(theirs[j], expected[j], 1e-5) << item["name"] << " frame " << j;
+      ASSERT_NEAR(ours[j], expected[j], tolerance) << item["name"] << " frame " << j;
+      ASSERT_NEAR(theirs[j], expected[j], tolerance) << item["name"] << " frame " << j;
     }
     // The last value: ours is the end; the authors' route floors it like their file does (T − 2
     // in three items) only when rounding leaves it below T − 1, which rebuilt knots may not.
@@ -70,7 +85,9 @@ TEST(GtIndexAuthors, AgreesWithTheExactInverseBeforeTheLastFrame) {
   const auto exact = gt_index(kKeys, kKnots, 480);
   bool floored = true;
   const auto authors = gt_index_authors(sources, &floored);
-  for (int j = 0; j < 479; ++j) ASSERT_NEAR(authors[j], exact[j], 1e-9) << j;
+  // Tolerance: the authors' route (a dense matrix's weights, then their weighted mean) against
+  // the direct inverse: a few float64 roundings at frame numbers < 480, times the slope (≤ 2).
+  for (int j = 0; j < 479; ++j) ASSERT_NEAR(authors[j], exact[j], 3 * dancepro::test::rounding_bound(480, {16}, dancepro::test::kFloat64Roundoff)) << j;
   EXPECT_EQ(authors.back(), std::floor(authors.back()));
   EXPECT_EQ(floored, authors.back() != 479);
 }
@@ -82,8 +99,10 @@ TEST(GtMatrix, RowsSumToOneAndRecoverTheIndex) {
   const Eigen::VectorXd ramp = Eigen::VectorXd::LinSpaced(480, 0, 479);
   const Eigen::VectorXd recovered = m * ramp;
   for (int j = 0; j < 480; ++j) {
-    ASSERT_NEAR(m.row(j).sum(), 1.0, 1e-12) << j;
-    ASSERT_NEAR(recovered[j], g[j], 1e-9) << j;
+    // Tolerances: a row's two weights sum to 1 within 2 roundings; the ramp's weighted sum of
+    // 480 terms (two non-zero) within 4 roundings at g ≤ 479.
+    ASSERT_NEAR(m.row(j).sum(), 1.0, dancepro::test::rounding_bound(1.0, {2}, dancepro::test::kFloat64Roundoff)) << j;
+    ASSERT_NEAR(recovered[j], g[j], dancepro::test::rounding_bound(479, {4}, dancepro::test::kFloat64Roundoff)) << j;
     ASSERT_LE((m.row(j).array() != 0).count(), 2);
   }
 }

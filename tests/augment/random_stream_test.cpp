@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/float_tolerance.hpp"
+
 #include <set>
 
 namespace dancepro::augment {
@@ -14,8 +16,10 @@ TEST(UniformStream, NumpySeededDrawsAreTheAuthorsFirstSpatialValues) {
   auto stream = UniformStream::numpy_seeded(1000);
   std::vector<double> s(27 * 4);
   for (double& v : s) v = stream.tanh_draw(1.1, 1.3);
-  EXPECT_NEAR(1.3 - std::abs(s[0] - 1.3), 0.500714, 5e-7);
-  EXPECT_NEAR(1.3 - std::abs(s[4] - 1.3), 0.224907, 5e-7);
+  // Tolerance: the manifest's 6 decimals (±0.5e-6), plus a few float64 roundings at 2.4.
+  const double printed = 0.5e-6 + dancepro::test::rounding_bound(2.4, {4}, dancepro::test::kFloat64Roundoff);
+  EXPECT_NEAR(1.3 - std::abs(s[0] - 1.3), 0.500714, printed);
+  EXPECT_NEAR(1.3 - std::abs(s[4] - 1.3), 0.224907, printed);
 }
 
 TEST(UniformStream, UniformLiesInTheHalfOpenRange) {

@@ -1,6 +1,8 @@
 #include "dancepro/augment/spatial_disturbance.hpp"
 
 #include <gtest/gtest.h>
+
+#include "support/float_tolerance.hpp"
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -12,6 +14,10 @@
 namespace dancepro::augment {
 namespace {
 
+// The blend's few float64 operations per bone (a blend, a norm, a division, a product, sums along
+// a 3-bone chain) at the chain's positions, ≤ 13 units: 16 roundings at 13.
+constexpr double kBlendTolerance = dancepro::test::rounding_bound(13, {16}, dancepro::test::kFloat64Roundoff);
+
 TEST(DrawSpatialWeights, NumpyStreamReproducesTheAuthorsKeyWeights) {
   const auto manifest = amateur_val_manifest();
   ASSERT_EQ(manifest["items"].size(), 80u);
@@ -22,7 +28,8 @@ TEST(DrawSpatialWeights, NumpyStreamReproducesTheAuthorsKeyWeights) {
     const auto w = draw_spatial_weights(stream, 27, keys, 1.1, 1.3);
     for (int n = 0; n < keys; ++n)
       for (int j = 0; j < 27; ++j)
-        ASSERT_NEAR(w[n * 27 + j], expected[n][j].get<double>(), 5e-7)
+        // Tolerance: the manifest's 6 decimals, plus float64 rounding at 2.4.
+        ASSERT_NEAR(w[n * 27 + j], expected[n][j].get<double>(), 0.5e-6 + dancepro::test::rounding_bound(2.4, {4}, dancepro::test::kFloat64Roundoff))
             << item["name"] << " key " << n << " joint " << j;
   }
 }
@@ -57,6 +64,7 @@ TEST(FrameWeights, InterpolateLinearlyBetweenKeys) {
                                            1.0, 1.0};  // key 2
   const auto w = frame_weights(keys, key_weights, 2, 31);
   ASSERT_EQ(w.size(), 62u);
+  // Within 4 ulps: linear interpolation of small integers at binary fractions.
   EXPECT_DOUBLE_EQ(w[0 * 2 + 0], 1.0);
   EXPECT_DOUBLE_EQ(w[5 * 2 + 0], 2.0);
   EXPECT_DOUBLE_EQ(w[5 * 2 + 1], 1.0);
@@ -82,17 +90,17 @@ TEST(BlendPositions, UnitWeightsKeepThePositions) {
   const Chain c;
   const std::vector<double> w(5, 1.0);
   const auto y = blend_positions(c.x, c.parents, w, c.classes, Eigen::Vector3d::UnitY());
-  for (int j = 0; j < 5; ++j) EXPECT_LT((y[j] - c.x[j]).norm(), 1e-12) << j;
+  for (int j = 0; j < 5; ++j) EXPECT_LT((y[j] - c.x[j]).norm(), kBlendTolerance) << j;
 }
 
 TEST(BlendPositions, ZeroWeightMakesALimbHangStraightDownAtItsLength) {
   const Chain c;
   const std::vector<double> w = {1, 1, 0, 1, 1};  // only the knee's bone (hip → knee)
   const auto y = blend_positions(c.x, c.parents, w, c.classes, Eigen::Vector3d::UnitY());
-  EXPECT_LT((y[2] - Eigen::Vector3d(1, 5, 0)).norm(), 1e-12);
+  EXPECT_LT((y[2] - Eigen::Vector3d(1, 5, 0)).norm(), kBlendTolerance);
   // The ankle's subtree moves rigidly: its own bone vector is kept (weight 1).
-  EXPECT_LT(((y[3] - y[2]) - (c.x[3] - c.x[2])).norm(), 1e-12);
-  EXPECT_LT((y[4] - c.x[4]).norm(), 1e-12);  // another branch is untouched
+  EXPECT_LT(((y[3] - y[2]) - (c.x[3] - c.x[2])).norm(), kBlendTolerance);
+  EXPECT_LT((y[4] - c.x[4]).norm(), kBlendTolerance);  // another branch is untouched
 }
 
 TEST(BlendPositions, WeightAboveOnePushesAwayFromVerticalAndKeepsLength) {
@@ -101,8 +109,8 @@ TEST(BlendPositions, WeightAboveOnePushesAwayFromVerticalAndKeepsLength) {
   const Eigen::Vector3d e = c.x[3] - c.x[2];  // horizontal bone: 2e − ℓ(−y), renormalised
   const Eigen::Vector3d expected = e.norm() * (2.0 * e + e.norm() * Eigen::Vector3d::UnitY()).normalized();
   const auto y = blend_positions(c.x, c.parents, w, c.classes, Eigen::Vector3d::UnitY());
-  EXPECT_LT(((y[3] - y[2]) - expected).norm(), 1e-12);
-  EXPECT_NEAR((y[3] - y[2]).norm(), e.norm(), 1e-12);
+  EXPECT_LT(((y[3] - y[2]) - expected).norm(), kBlendTolerance);
+  EXPECT_NEAR((y[3] - y[2]).norm(), e.norm(), kBlendTolerance);
 }
 
 TEST(BlendPositions, SpineBonesBlendTowardUp) {
@@ -110,14 +118,14 @@ TEST(BlendPositions, SpineBonesBlendTowardUp) {
   c.x[4] = {3, 10, 0};  // the spine bone lies flat
   const std::vector<double> w = {1, 1, 1, 1, 0};
   const auto y = blend_positions(c.x, c.parents, w, c.classes, Eigen::Vector3d::UnitY());
-  EXPECT_LT((y[4] - Eigen::Vector3d(0, 13, 0)).norm(), 1e-12);
+  EXPECT_LT((y[4] - Eigen::Vector3d(0, 13, 0)).norm(), kBlendTolerance);
 }
 
 TEST(BlendPositions, FixedBonesKeepTheirGlobalVector) {
   const Chain c;
   const std::vector<double> w(5, 0.0);
   const auto y = blend_positions(c.x, c.parents, w, c.classes, Eigen::Vector3d::UnitY());
-  EXPECT_LT((y[1] - c.x[1]).norm(), 1e-12);
+  EXPECT_LT((y[1] - c.x[1]).norm(), kBlendTolerance);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "dancepro/augment/temporal_disturbance.hpp"
 
 #include <gtest/gtest.h>
+
+#include "support/float_tolerance.hpp"
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -31,7 +33,9 @@ TEST(DrawShifts, NumpyStreamReproducesTheAuthorsShifts) {
     EXPECT_EQ(shifted.draws, 1);
     const auto expected = item["keypoint_shifts"].get<std::vector<double>>();
     for (std::size_t n = 0; n < keys.size(); ++n)
-      ASSERT_NEAR(shifted.knots[n] - keys[n], expected[n], 5e-7) << item["name"] << " key " << n;
+      // Tolerance: the manifest's 6 decimals (±0.5e-6), plus float64 rounding at ≤ 1,000 frames.
+      ASSERT_NEAR(shifted.knots[n] - keys[n], expected[n], 0.5e-6 + dancepro::test::rounding_bound(1000, {4}, dancepro::test::kFloat64Roundoff))
+          << item["name"] << " key " << n;
   }
 }
 
@@ -95,11 +99,13 @@ TEST(WarpSources, PassesThroughTheKnotsAndIsLinearBetween) {
   const std::vector<double> knots = {0, 130.5, 200};
   const auto s = warp_sources(keys, knots, 201, Quirks::Dancepro);
   EXPECT_EQ(s[100], 130.5);
+  // Within 4 ulps: one linear step between knots at binary fractions.
   EXPECT_DOUBLE_EQ(s[50], 65.25);
   EXPECT_DOUBLE_EQ(s[150], 130.5 + 0.5 * 69.5);
   EXPECT_EQ(s[200], 200);
   const auto authors = warp_sources(keys, knots, 201, Quirks::Authors);
-  for (int t = 0; t <= 200; ++t) ASSERT_NEAR(authors[t], s[t], 1e-12);
+  // Tolerance: the authors' formula for the same line, another order of 3 operations at ≤ 200.
+  for (int t = 0; t <= 200; ++t) ASSERT_NEAR(authors[t], s[t], dancepro::test::reordering_bound(200, {3}, dancepro::test::kFloat64Roundoff));
 }
 
 // Two joints, three frames; joint 1 turns from 175° to −175° about z, a 10° step whose
@@ -132,9 +138,11 @@ TEST(SampleFrames, SlerpTakesTheShortArcAcrossASignFlip) {
   const std::vector<double> sources = {1.5};
   const auto out = sample_frames(m, sources, RotationBlend::Slerp);
   const Eigen::AngleAxisd halfway(out.rotation(0, 1));
-  EXPECT_NEAR(halfway.angle() * 180 / std::numbers::pi, 180.0, 1e-9);
-  EXPECT_NEAR(out.rotation(0, 1).norm(), 1.0, 1e-12);
-  EXPECT_NEAR(out.root_positions[0].x(), 2.0, 1e-12);
+  // Tolerances: slerp's few float64 roundings at 1; the angle is 2·acos(w) at w ≈ 0 (a
+  // rounding δ of w moves it by 2δ rad, 115δ°); the root is a midpoint of 1 and 3.
+  EXPECT_NEAR(halfway.angle() * 180 / std::numbers::pi, 180.0, 115 * dancepro::test::rounding_bound(1.0, {16}, dancepro::test::kFloat64Roundoff));
+  EXPECT_NEAR(out.rotation(0, 1).norm(), 1.0, dancepro::test::rounding_bound(1.0, {16}, dancepro::test::kFloat64Roundoff));
+  EXPECT_NEAR(out.root_positions[0].x(), 2.0, dancepro::test::rounding_bound(3, {2}, dancepro::test::kFloat64Roundoff));
 }
 
 TEST(SampleFrames, LerpBlendsRawComponentsAsTheAuthors) {
@@ -142,7 +150,8 @@ TEST(SampleFrames, LerpBlendsRawComponentsAsTheAuthors) {
   const std::vector<double> sources = {1.5};
   const auto out = sample_frames(m, sources, RotationBlend::Lerp);
   const Eigen::Vector4d expected = 0.5 * m.rotation(1, 1).coeffs() + 0.5 * m.rotation(2, 1).coeffs();
-  EXPECT_LT((out.rotation(0, 1).coeffs() - expected).norm(), 1e-15);
+  // Tolerance: the same halves and sum, another order: 2 roundings at 1.
+  EXPECT_LT((out.rotation(0, 1).coeffs() - expected).norm(), dancepro::test::reordering_bound(1.0, {2}, dancepro::test::kFloat64Roundoff));
   EXPECT_LT(out.rotation(0, 1).norm(), 0.2);  // the antipodal blend collapses toward zero
 }
 

@@ -20,15 +20,20 @@ std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
 const fs::path kShared = test::shared_dir() / "data/aistpp";
 
-TEST(AugmentTool, ASplitRunWritesCopiesAndExitsZero) {
-  const auto dir = test::output_dir("tool");
-  std::ofstream(dir / "list.txt") << "gHO_sBM_cAll_d20_mHO5_ch01\n";
-  std::string output;
-  const int rc = test::run_command(
+// Runs augment on a split list of `names` (2 copies, seed 5, quick IK) into dir/out.
+int run_split(const fs::path& dir, const std::string& names, std::string* output) {
+  std::ofstream(dir / "list.txt") << names;
+  return test::run_command(
       augment_command("--split " + quoted(dir / "list.txt") + " --bvh-dir " + quoted(kShared / "bvh") +
                       " --music-dir " + quoted(kShared / "music") + " --out " + quoted(dir / "out") +
                       " --copies 2 --seed 5 ik.iterations=2"),
-      &output);
+      output);
+}
+
+TEST(AugmentTool, ASplitRunWritesCopiesAndExitsZero) {
+  const auto dir = test::output_dir("tool");
+  std::string output;
+  const int rc = run_split(dir, "gHO_sBM_cAll_d20_mHO5_ch01\n", &output);
   ASSERT_EQ(rc, 0) << output;
   std::ifstream in(dir / "out/manifest.json");
   const auto manifest = nlohmann::json::parse(in);
@@ -42,13 +47,8 @@ TEST(AugmentTool, ASplitRunWritesCopiesAndExitsZero) {
 TEST(AugmentTool, ARunThatSkipsAListedDanceExitsThree) {
   // Issue 16, defect 10: a run that skipped listed dances exited 0, as if the set were whole.
   const auto dir = test::output_dir("tool");
-  std::ofstream(dir / "list.txt") << "gHO_sBM_cAll_d20_mHO5_ch01\ngBR_sBM_cAll_d99_mBR0_ch01\n";
   std::string output;
-  const int rc = test::run_command(
-      augment_command("--split " + quoted(dir / "list.txt") + " --bvh-dir " + quoted(kShared / "bvh") +
-                      " --music-dir " + quoted(kShared / "music") + " --out " + quoted(dir / "out") +
-                      " --copies 2 --seed 5 ik.iterations=2"),
-      &output);
+  const int rc = run_split(dir, "gHO_sBM_cAll_d20_mHO5_ch01\ngBR_sBM_cAll_d99_mBR0_ch01\n", &output);
   ASSERT_EQ(rc, 3) << output;
   EXPECT_NE(output.find("skipped gBR_sBM_cAll_d99_mBR0_ch01"), std::string::npos) << output;
   std::ifstream in(dir / "out/manifest.json");

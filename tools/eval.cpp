@@ -144,19 +144,33 @@ int main(int argc, char** argv) {
     const AmateurManifest manifest = read_amateur_manifest(manifest_path, amateur_dir);
     const DanceSetOptions set_options{.joint_map = joint_map,
                                       .music_beats = !no_beat_align && dancepro::audio::have_decoder()};
-    const DanceSet input = load_dance_set(manifest, set_options);
-    const SetMetrics untouched = evaluate_set(input, options);
+    // Errors about one dance name its file; one about the set as a whole names the manifest.
+    const auto about_the_manifest = [&](auto&& compute) {
+      try {
+        return compute();
+      } catch (const dancepro::Error& e) {
+        if (!e.file().empty()) throw;
+        throw dancepro::Error(manifest_path, e.message());
+      }
+    };
+    const DanceSet input = about_the_manifest([&] { return load_dance_set(manifest, set_options); });
+    const SetMetrics untouched = about_the_manifest([&] { return evaluate_set(input, options); });
     if (!*pred && !*model) {
       if (!markdown_path.empty()) throw dancepro::Error("--markdown compares rows: give --pred DIR or --model DIR");
-      if (!json_path.empty())
-        dancepro::io::write_file_atomically(json_path, format_set_json(manifest, untouched, options));
+      if (!json_path.empty()) {
+        const std::string report = about_the_manifest([&] { return format_set_json(manifest, untouched, options); });
+        dancepro::io::write_file_atomically(json_path, report);
+      }
       std::fputs(format_set_table(manifest, untouched, options, per_dance).c_str(), stdout);
       return 0;
     }
     const auto [enhanced_set, label] = predicted_set(predictions, manifest, input);
-    const SetMetrics enhanced = evaluate_set(enhanced_set, options);
+    const SetMetrics enhanced = about_the_manifest([&] { return evaluate_set(enhanced_set, options); });
     const ComparisonRow rows[] = {{"Input", untouched}, {"Enhanced", enhanced}};
-    if (!json_path.empty()) dancepro::io::write_file_atomically(json_path, format_comparison_json(manifest, rows, options));
+    if (!json_path.empty()) {
+      const std::string report = about_the_manifest([&] { return format_comparison_json(manifest, rows, options); });
+      dancepro::io::write_file_atomically(json_path, report);
+    }
     if (!markdown_path.empty()) dancepro::io::write_file_atomically(markdown_path, format_comparison_markdown(rows, options));
     std::fputs(format_set_table(manifest, enhanced, options, per_dance, label).c_str(), stdout);
     std::fputs(("\n" + format_comparison_table(rows, options)).c_str(), stdout);

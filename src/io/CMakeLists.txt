@@ -9,4 +9,5 @@ target_sources(dancepro PRIVATE
   tool.cpp
   base64.cpp
   png.cpp
+  utf8.cpp
 )

@@ -43,6 +43,7 @@ TEST(FeaturesTool, WritesTheExactDbAsFramesByBands) {
   EXPECT_EQ(array.shape, (std::vector<std::int64_t>{181, 80}));
   const std::vector<float> ours = array.to<float>();
   const std::vector<float> golden = frames_by_bands(test::read_golden_matrix("synth_click120.exact.db.npy"));
+  // The dB parity requirement, 0.01 dB (decibels_test.cpp), through the tool's float32 output.
   for (std::size_t i = 0; i < golden.size(); ++i) ASSERT_NEAR(ours[i], golden[i], 0.01) << i;
 }
 
@@ -55,7 +56,9 @@ TEST(FeaturesTool, WritesTheOfficialNormalisedDb) {
   EXPECT_EQ(array.shape, (std::vector<std::int64_t>{180, 80}));
   const std::vector<float> ours = array.to<float>();
   const std::vector<float> golden = frames_by_bands(test::read_golden_matrix("synth_click120.official.norm.npy"));
-  for (std::size_t i = 0; i < golden.size(); ++i) ASSERT_NEAR(ours[i], golden[i], 0.01 / 80) << i;
+  // Tolerance from the dB parity requirement ε = 0.01 dB over the clip's 80 dB range: 4ε / 80
+  // (clip_normalization_test.cpp).
+  for (std::size_t i = 0; i < golden.size(); ++i) ASSERT_NEAR(ours[i], golden[i], 4 * 0.01 / 80) << i;
 }
 
 TEST(FeaturesTool, WritesOnsetsAsFloat32AndBeatsAsInt64Frames) {
@@ -137,6 +140,51 @@ TEST(FeaturesTool, RejectsNonFiniteSamples) {
   samples[100] = std::numeric_limits<float>::infinity();
   test::write_wav(dir / "inf.wav", {.float32 = true}, samples);
   expect_rejected(dir / "inf.wav");
+}
+
+TEST(FeaturesTool, AnUndecodableMp3IsNotCalledMissing) {
+  // Issue 16, defect 11: libsndfile's MPEG reader says "File does not exist or is not a regular
+  // file" of a file that exists.
+  DANCEPRO_REQUIRE_DECODER();
+  const auto dir = dancepro::test::output_dir("undecodable");
+  std::ofstream(dir / "tag_only.mp3", std::ios::binary)
+      << std::string("ID3\x03\0\0\0\0\0\0", 10) << std::string(4000, '\0');
+  const ToolRun run = features("--music " + (dir / "tag_only.mp3").string() + " --kind mel --out " +
+                               (dir / "x.npy").string());
+  EXPECT_EQ(run.code, 2) << run.output;
+  EXPECT_NE(run.output.find("cannot decode"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("does not exist"), std::string::npos) << run.output;
+}
+
+TEST(FeaturesTool, FpsMustBeAPositiveNumber) {
+  // Issue 16, defect 9: --fps 0, -30 and nan were taken as "the preset's".
+  const auto out = dancepro::test::output_dir("fps0") / "never.npy";
+  for (const char* fps : {"0", "-30", "nan", "inf"}) {
+    SCOPED_TRACE(fps);
+    const ToolRun run = features("--music " + kClick.string() + " --kind mel --fps " + fps + " --out " + out.string());
+    EXPECT_EQ(run.code, 2) << run.output;
+    EXPECT_EQ(run.output.rfind("error: --fps ", 0), 0u) << run.output;
+    EXPECT_NE(run.output.find("must be a positive number"), std::string::npos) << run.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(FeaturesTool, ClipFramesBeyondADancesLengthAreRefusedBeforeAllocating) {
+  // Issue 16, defect 4: --frames 2000000000 sized a 640 GB clip, then "out of memory".
+  DANCEPRO_REQUIRE_DECODER();
+  const auto out = dancepro::test::output_dir("frames") / "never.npy";
+  const ToolRun run = features("--music " + kClick.string() + " --kind clip --frames 2000000000 --out " + out.string());
+  EXPECT_EQ(run.code, 2) << run.output;
+  EXPECT_EQ(run.output, "error: --frames 2000000000: a dance has 1 to 100000000 frames (the BVH reader's limit)\n");
+  EXPECT_EQ(features("--music " + kClick.string() + " --kind clip --frames 0 --out " + out.string()).code, 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(FeaturesTool, AnUnknownFlagIsReportedBeforeAMissingRequiredOne) {
+  // Issue 16, defect 11: "--out is required" hid the mistyped flag.
+  const ToolRun run = features("--music " + kClick.string() + " --kindd mel");
+  EXPECT_EQ(run.code, 2) << run.output;
+  EXPECT_EQ(run.output, "error: The following arguments were not expected: --kindd mel\n");
 }
 
 TEST(FeaturesTool, RejectsBadArgumentsWithExitTwo) {

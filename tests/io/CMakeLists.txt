@@ -6,4 +6,5 @@ dancepro_test_suite(io SOURCES
   error_test.cpp
   hashing_test.cpp
   png_test.cpp
+  utf8_test.cpp
 )

@@ -20,7 +20,7 @@ std::string eval_command(const std::string& arguments) {
          quoted(test::amateur_val_bvh_dir()) + " " + arguments;
 }
 
-TEST(EvalTool, PrintsAndWritesTheUntouchedInputMetricsOfAmateurVal) {
+TEST(EvalTool, PrintsAndWritesTheSetMetricsOfAmateurVal) {
   const auto json_path = dancepro::test::output_dir("eval") / "report.json";
   std::string output;
   ASSERT_EQ(dancepro::test::run_command(eval_command("--no-fid-g --no-beat-align --json " + quoted(json_path)), &output), 0) << output;

@@ -19,8 +19,8 @@ if(NOT TARGET yaml-cpp::yaml-cpp)
   add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)
 endif()
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3 fftw3f)
-# zlib: the gzip streams that `view` pages carry and the PNG plots (io/png.hpp); also on the GPU
-# machine (DESIGN §8).
+# zlib: the gzip streams that `view` pages carry (io/gzip.hpp) and the PNG plots (io/png.hpp);
+# also on the GPU machine (DESIGN §8).
 find_package(ZLIB REQUIRED)
 
 if(DANCEPRO_WITH_SNDFILE)

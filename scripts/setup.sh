@@ -12,6 +12,7 @@ packages=(
   libeigen3-dev libsndfile1-dev libsoxr-dev libfftw3-dev
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libgtest-dev libgmock-dev
   xz-utils zlib1g-dev
+  chromium                       # the browser that tests/view drives headless
 )
 missing=()
 for p in "${packages[@]}"; do

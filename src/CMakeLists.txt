@@ -1,5 +1,5 @@
-# libdancepro: the plain C++ core (motion, audio, augmentation, CPU DTW, metrics, I/O) on Eigen,
-# FFTW and libsndfile — usable without LibTorch.
+# libdancepro: the plain C++ core (motion, audio, augmentation, CPU DTW, metrics, viewer pages,
+# I/O) on Eigen, FFTW, zlib and libsndfile — usable without LibTorch.
 add_library(dancepro STATIC)
 target_include_directories(dancepro PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(dancepro
@@ -29,6 +29,7 @@ add_subdirectory(audio)
 add_subdirectory(augment)
 add_subdirectory(align)
 add_subdirectory(eval)
+add_subdirectory(view)
 
 # libdancepro_torch: the learned stages (networks, datasets, training) on LibTorch. Only these
 # translation units see torch, through one precompiled header (cmake/TorchHeader.cmake).

@@ -1,5 +1,5 @@
 # Sources of the audio module (headers in include/dancepro/audio/): decode → resample → STFT →
-# mel → dB → onsets → tempo → beats, the presets, and the features of a dance.
+# mel → dB → onsets → tempo → beats, the presets, the features of a dance, and encoding (Ogg/Opus).
 target_sources(dancepro PRIVATE
   decode.cpp
   resample.cpp
@@ -15,4 +15,5 @@ target_sources(dancepro PRIVATE
   beat_track.cpp
   feature_preset.cpp
   music_features.cpp
+  encode.cpp
 )

@@ -1,5 +1,5 @@
 # Errors, .npy files, atomic output files, progress reporting, YAML configs, tool scaffolding,
-# base64 and PNG.
+# base64, gzip (the encodings of a `view` page's data) and PNG.
 target_sources(dancepro PRIVATE
   error.cpp
   npy.cpp
@@ -10,4 +10,5 @@ target_sources(dancepro PRIVATE
   base64.cpp
   png.cpp
   utf8.cpp
+  gzip.cpp
 )

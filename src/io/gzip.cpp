@@ -1,0 +1,94 @@
+#include "dancepro/io/gzip.hpp"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "dancepro/io/error.hpp"
+
+namespace dancepro::io {
+namespace {
+
+// windowBits 15 + 16 asks zlib for a gzip wrapper instead of a zlib one (zlib.h, deflateInit2).
+constexpr int kGzipWindowBits = 15 + 16;
+// zlib counts in uInt; feed it in pieces well below that.
+constexpr std::size_t kChunk = std::size_t{1} << 20;
+
+}  // namespace
+
+std::vector<std::uint8_t> gzip_compress(std::span<const std::uint8_t> bytes, int level) {
+  if (level < 0 || level > 9) throw std::invalid_argument("gzip_compress: level must be 0-9");
+  z_stream z{};
+  if (deflateInit2(&z, level, Z_DEFLATED, kGzipWindowBits, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+    throw Error("gzip: deflateInit2 failed");
+  std::vector<std::uint8_t> out(deflateBound(&z, static_cast<uLong>(bytes.size())) + 64);
+  std::size_t in_pos = 0;
+  int status = Z_OK;
+  z.next_out = out.data();
+  z.avail_out = static_cast<uInt>(std::min(out.size(), kChunk));
+  while (status != Z_STREAM_END) {
+    if (z.avail_in == 0 && in_pos < bytes.size()) {
+      const std::size_t n = std::min(bytes.size() - in_pos, kChunk);
+      z.next_in = const_cast<Bytef*>(bytes.data() + in_pos);  // zlib's API is not const-correct
+      z.avail_in = static_cast<uInt>(n);
+      in_pos += n;
+    }
+    if (z.avail_out == 0) {
+      const std::size_t used = static_cast<std::size_t>(z.next_out - out.data());
+      if (used == out.size()) out.resize(out.size() * 2);
+      z.next_out = out.data() + used;
+      z.avail_out = static_cast<uInt>(std::min(out.size() - used, kChunk));
+    }
+    status = deflate(&z, in_pos == bytes.size() && z.avail_in == 0 ? Z_FINISH : Z_NO_FLUSH);
+    if (status != Z_OK && status != Z_STREAM_END && status != Z_BUF_ERROR) {
+      deflateEnd(&z);
+      throw Error("gzip: deflate failed");
+    }
+  }
+  out.resize(static_cast<std::size_t>(z.next_out - out.data()));
+  deflateEnd(&z);
+  return out;
+}
+
+std::vector<std::uint8_t> gzip_decompress(std::span<const std::uint8_t> bytes) {
+  z_stream z{};
+  if (inflateInit2(&z, kGzipWindowBits) != Z_OK) throw Error("gzip: inflateInit2 failed");
+  std::vector<std::uint8_t> out(std::max<std::size_t>(bytes.size() * 4, 1024));
+  std::size_t in_pos = 0;
+  int status = Z_OK;
+  z.next_out = out.data();
+  z.avail_out = static_cast<uInt>(std::min(out.size(), kChunk));
+  while (status != Z_STREAM_END) {
+    if (z.avail_in == 0) {
+      if (in_pos == bytes.size()) {
+        inflateEnd(&z);
+        throw Error("gzip: the stream is truncated");
+      }
+      const std::size_t n = std::min(bytes.size() - in_pos, kChunk);
+      z.next_in = const_cast<Bytef*>(bytes.data() + in_pos);
+      z.avail_in = static_cast<uInt>(n);
+      in_pos += n;
+    }
+    if (z.avail_out == 0) {
+      const std::size_t used = static_cast<std::size_t>(z.next_out - out.data());
+      if (used == out.size()) out.resize(out.size() * 2);
+      z.next_out = out.data() + used;
+      z.avail_out = static_cast<uInt>(std::min(out.size() - used, kChunk));
+    }
+    status = inflate(&z, Z_NO_FLUSH);
+    if (status != Z_OK && status != Z_STREAM_END && status != Z_BUF_ERROR) {
+      const std::string why = z.msg ? z.msg : "corrupt data";
+      inflateEnd(&z);
+      throw Error("gzip: " + why);
+    }
+  }
+  const bool trailing = z.avail_in > 0 || in_pos < bytes.size();
+  out.resize(static_cast<std::size_t>(z.next_out - out.data()));
+  inflateEnd(&z);
+  if (trailing) throw Error("gzip: bytes after the end of the stream");
+  return out;
+}
+
+}  // namespace dancepro::io

@@ -1,0 +1,27 @@
+# The `view` page (docs/view.md): the points of a dance, their quantised and compressed form, the
+# feedback file, the song to embed, and the page itself, whose HTML, CSS and scripts are the files
+# of web/viewer/, embedded at build time (cmake/EmbedFiles.cmake).
+target_sources(dancepro PRIVATE
+  dance_points.cpp
+  limbs.cpp
+  quantised_positions.cpp
+  feedback.cpp
+  page_song.cpp
+  viewer_assets.cpp
+  viewer_page.cpp
+)
+
+include(${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake)
+set(DANCEPRO_VIEWER_FILES
+  viewer.html viewer.css
+  page_errors.js motion_data.js orbit_camera.js playback_clock.js timeline.js viewer.js test_hook.js
+  CACHE INTERNAL "the files of web/viewer/ that the page embeds (tests/view lints the same list)")
+set(_generated ${CMAKE_CURRENT_BINARY_DIR}/viewer_asset_data.cpp)
+dancepro_embed_files(OUTPUT ${_generated} HEADER dancepro/view/viewer_assets.hpp
+                     NAMESPACE dancepro::view FUNCTION viewer_assets
+                     BASE_DIR ${PROJECT_SOURCE_DIR}/web/viewer FILES ${DANCEPRO_VIEWER_FILES})
+# The command lives in this directory and the library in the one above: a target here runs it,
+# and the library waits for that target.
+add_custom_target(dancepro_viewer_assets DEPENDS ${_generated})
+target_sources(dancepro PRIVATE ${_generated})
+add_dependencies(dancepro dancepro_viewer_assets)

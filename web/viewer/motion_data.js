@@ -1,0 +1,104 @@
+// The dances of a `view` page: decoding the data block's positions and finding the pose at a time.
+// Pure functions (no DOM), loaded by the page as a classic script and by `node --test` as a module.
+//
+// A dance's positions are int16 steps on a grid (p = origin + scale * q, one scale and origin per
+// dance), stored as frame-to-frame differences modulo 2^16, little-endian, gzip-compressed and
+// base64-encoded (include/dancepro/view/quantised_positions.hpp says why).
+'use strict';
+
+const MotionData = (() => {
+  // base64 text -> bytes.
+  function base64ToBytes(text) {
+    const binary = atob(text);
+    const bytes = new Uint8Array(binary.length);
+    for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
+    return bytes;
+  }
+
+  // gzip bytes -> bytes, through the browser's own inflater.
+  async function gunzip(bytes) {
+    const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('gzip'));
+    return new Uint8Array(await new Response(stream).arrayBuffer());
+  }
+
+  // Packed differences -> positions (Float32Array, frames x points x 3). The running sum lives in
+  // an Int16Array, whose stores wrap modulo 2^16 exactly as the writer's differences did.
+  function dequantise(bytes, frames, points, origin, scale) {
+    const row = points * 3;
+    if (bytes.length !== frames * row * 2) {
+      throw new Error(`positions hold ${bytes.length} bytes, expected ${frames * row * 2}`);
+    }
+    const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+    const steps = new Int16Array(row);
+    const out = new Float32Array(frames * row);
+    for (let t = 0, k = 0; t < frames; t++) {
+      for (let c = 0; c < row; c++, k++) {
+        steps[c] = steps[c] + view.getInt16(2 * k, true);
+        out[k] = origin[c % 3] + scale * steps[c];
+      }
+    }
+    return out;
+  }
+
+  // A data block entry -> a dance ready to draw: its fields plus `positions`.
+  async function decodeDance(entry) {
+    if (entry.encoding !== 'gzip-int16le-delta') {
+      throw new Error(`${entry.name}: unknown positions encoding ${entry.encoding}`);
+    }
+    const bytes = await gunzip(base64ToBytes(entry.positions));
+    const positions = dequantise(bytes, entry.frames, entry.points.length, entry.origin, entry.scale);
+    return { ...entry, positions, pointCount: entry.points.length };
+  }
+
+  // Where time t (seconds) falls in a dance of `frames` frames, frame k shown at k * frameTime:
+  // frames i0 and i1 = i0 + 1 and the weight w of i1. Before the start it holds frame 0, after
+  // the last frame it holds that frame.
+  function frameAtTime(t, frameTime, frames) {
+    const s = Math.min(Math.max(t / frameTime, 0), frames - 1);
+    const i0 = Math.floor(s);
+    const i1 = Math.min(i0 + 1, frames - 1);
+    return { s, i0, i1, w: i1 === i0 ? 0 : s - i0 };
+  }
+
+  // The pose at time t: positions lerped between the two nearest frames, written into `out`
+  // (points x 3); returns the frame position s.
+  function poseAt(dance, t, out) {
+    const { s, i0, i1, w } = frameAtTime(t, dance.frame_time, dance.frames);
+    const row = dance.pointCount * 3;
+    const p = dance.positions;
+    const a = i0 * row;
+    const b = i1 * row;
+    for (let c = 0; c < row; c++) out[c] = p[a + c] + w * (p[b + c] - p[a + c]);
+    return s;
+  }
+
+  // The box around every position of a dance: { min: [x, y, z], max: [x, y, z] }.
+  function bounds(positions) {
+    const min = [Infinity, Infinity, Infinity];
+    const max = [-Infinity, -Infinity, -Infinity];
+    for (let k = 0; k < positions.length; k++) {
+      const c = k % 3;
+      const v = positions[k];
+      if (v < min[c]) min[c] = v;
+      if (v > max[c]) max[c] = v;
+    }
+    return { min, max };
+  }
+
+  // The x shift that puts each dance beside the one before (a gap of `gap` between boxes), the
+  // row centred on x = 0, and the z shift that centres each box on z = 0.
+  function sideBySide(boxes, gap) {
+    const widths = boxes.map((b) => b.max[0] - b.min[0]);
+    const total = widths.reduce((sum, w) => sum + w, 0) + gap * Math.max(boxes.length - 1, 0);
+    let left = -total / 2;
+    return boxes.map((b, i) => {
+      const offset = [left - b.min[0], 0, -(b.min[2] + b.max[2]) / 2];
+      left += widths[i] + gap;
+      return offset;
+    });
+  }
+
+  return { base64ToBytes, gunzip, dequantise, decodeDance, frameAtTime, poseAt, bounds, sideBySide };
+})();
+
+if (typeof module === 'object') module.exports = MotionData;

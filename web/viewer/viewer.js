@@ -1,0 +1,351 @@
+// The `view` page: reads the data block the tool filled in, decodes the dances, and plays them
+// side by side against one clock (playback_clock.js), drawn with a canvas of our own
+// (orbit_camera.js), with the timeline (timeline.js) under them. window.danceproView is the
+// page's handle for the test hook and the open-time bench.
+'use strict';
+
+const Viewer = (() => {
+  // Limb colours, shared by the figures, the legend and the amplitude bars; left warm, right cool.
+  const LIMB_COLOURS = {
+    left_arm: '#d1495b', right_arm: '#00798c', left_leg: '#edae49', right_leg: '#66a182', spine_head: '#4a4e69',
+  };
+  const NO_LIMB_COLOUR = '#6c757d';
+  const SPEEDS = [0.25, 0.5, 0.75, 1, 1.25, 1.5, 2];
+
+  const $ = (id) => document.getElementById(id);
+
+  function readData() {
+    const block = $('dance-data');
+    if (!block || !block.textContent.trim()) throw new Error('the page holds no dance data');
+    const data = JSON.parse(block.textContent);
+    if (data.schema !== 'dancepro.view' || data.version !== 1) {
+      throw new Error(`unsupported data block ${data.schema} v${data.version}`);
+    }
+    return data;
+  }
+
+  // Everything the scene needs that does not change with time: boxes, offsets, scale, camera.
+  function buildScene(dances) {
+    const boxes = dances.map((d) => MotionData.bounds(d.positions));
+    const floor = Math.min(...boxes.map((b) => b.min[1]));
+    const height = Math.max(...boxes.map((b) => b.max[1] - floor), 1e-6);
+    const offsets = MotionData.sideBySide(boxes, 0.35 * height);
+    let half = 0;
+    boxes.forEach((b, i) => {
+      half = Math.max(half, Math.abs(b.min[0] + offsets[i][0]), Math.abs(b.max[0] + offsets[i][0]));
+      half = Math.max(half, Math.abs(b.min[2] + offsets[i][2]), Math.abs(b.max[2] + offsets[i][2]));
+    });
+    const target = [0, floor + 0.45 * height, 0];
+    const radius = 0.6 * Math.hypot(2 * half, height);
+    return { boxes, floor, height, offsets, half, target, radius };
+  }
+
+  function resetCamera(view) {
+    const { target, radius } = view.scene;
+    const camera = OrbitCamera.create(target, 0);
+    camera.distance = OrbitCamera.fitDistance(radius, camera.fov);
+    view.camera = camera;
+  }
+
+  // A grid step of 1, 2 or 5 times a power of ten, about a quarter of the figure's height.
+  function gridStep(height) {
+    const raw = height / 4;
+    const p = Math.pow(10, Math.floor(Math.log10(raw)));
+    return [1, 2, 5, 10].map((m) => m * p).find((s) => s >= raw);
+  }
+
+  function drawFloor(ctx, project, scene) {
+    const step = gridStep(scene.height);
+    const extent = Math.ceil((scene.half + scene.height) / step) * step;
+    ctx.strokeStyle = '#dcdcdc';
+    ctx.lineWidth = 1;
+    ctx.beginPath();
+    for (let v = -extent; v <= extent + 1e-9; v += step) {
+      for (const [a, b] of [[[v, -extent], [v, extent]], [[-extent, v], [extent, v]]]) {
+        const p = project(a[0], scene.floor, a[1]);
+        const q = project(b[0], scene.floor, b[1]);
+        if (p[2] <= 0 || q[2] <= 0) continue;
+        ctx.moveTo(p[0], p[1]);
+        ctx.lineTo(q[0], q[1]);
+      }
+    }
+    ctx.stroke();
+  }
+
+  // Draws the dances at time t; returns per dance what it drew (for the test hook).
+  function drawStage(view, t) {
+    const canvas = view.stage;
+    const ctx = canvas.getContext('2d');
+    const width = canvas.width;
+    const height = canvas.height;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.fillStyle = '#fafafa';
+    ctx.fillRect(0, 0, width, height);
+    const project = OrbitCamera.projector(view.camera, width, height);
+    const focal = (0.5 * height) / Math.tan(view.camera.fov / 2);
+    drawFloor(ctx, project, view.scene);
+
+    const items = [];
+    const drawn = view.dances.map((dance, i) => {
+      const pose = view.poses[i];
+      const s = MotionData.poseAt(dance, t, pose);
+      const offset = view.scene.offsets[i];
+      const screen = new Array(dance.pointCount * 3);
+      let top = null;
+      for (let p = 0; p < dance.pointCount; p++) {
+        const q = project(pose[3 * p] + offset[0], pose[3 * p + 1] + offset[1], pose[3 * p + 2] + offset[2]);
+        screen[3 * p] = q[0];
+        screen[3 * p + 1] = q[1];
+        screen[3 * p + 2] = q[2];
+        if (q[2] > 0 && (top === null || q[1] < top[1])) top = q;
+      }
+      let segments = 0;
+      for (let p = 0; p < dance.pointCount; p++) {
+        const parent = dance.parents[p];
+        const a = 3 * p;
+        if (screen[a + 2] <= 0) continue;
+        const limb = dance.limbs ? dance.limbs[p] : -1;
+        const colour = limb >= 0 ? LIMB_COLOURS[view.data.limb_names[limb]] : NO_LIMB_COLOUR;
+        const tip = dance.tips[p] === 1;
+        if (!tip) items.push({ kind: 'joint', depth: screen[a + 2], x: screen[a], y: screen[a + 1], colour });
+        if (parent < 0) continue;
+        const b = 3 * parent;
+        if (screen[b + 2] <= 0) continue;
+        items.push({
+          kind: 'bone', depth: (screen[a + 2] + screen[b + 2]) / 2, tip, colour,
+          x0: screen[b], y0: screen[b + 1], x1: screen[a], y1: screen[a + 1],
+        });
+        segments++;
+      }
+      if (top !== null) items.push({ kind: 'label', depth: -1, x: top[0], y: top[1] - 14, text: dance.name });
+      return { s, pose, screen, segments };
+    });
+
+    // Far things first (the painter's algorithm); labels last, on top.
+    items.sort((a, b) => b.depth - a.depth);
+    const boneWidth = 0.018 * view.scene.height * focal;
+    ctx.lineCap = 'round';
+    for (const item of items) {
+      if (item.kind === 'bone') {
+        ctx.strokeStyle = item.colour;
+        ctx.globalAlpha = item.tip ? 0.55 : 1;
+        ctx.lineWidth = Math.max((item.tip ? 0.5 : 1) * boneWidth / item.depth, 1);
+        ctx.beginPath();
+        ctx.moveTo(item.x0, item.y0);
+        ctx.lineTo(item.x1, item.y1);
+        ctx.stroke();
+        ctx.globalAlpha = 1;
+      } else if (item.kind === 'joint') {
+        ctx.fillStyle = item.colour;
+        ctx.beginPath();
+        ctx.arc(item.x, item.y, Math.max(0.75 * boneWidth / item.depth, 1.5), 0, 2 * Math.PI);
+        ctx.fill();
+      } else {
+        ctx.fillStyle = '#333';
+        ctx.font = `${Math.round(13 * (window.devicePixelRatio || 1))}px system-ui, sans-serif`;
+        ctx.textAlign = 'center';
+        ctx.fillText(item.text, item.x, item.y);
+        ctx.textAlign = 'left';
+      }
+    }
+    return drawn;
+  }
+
+  function drawTimeline(view, t) {
+    const canvas = view.timeline;
+    const dpr = window.devicePixelRatio || 1;
+    const cssWidth = canvas.clientWidth || 800;
+    const { height } = Timeline.layout(view.data.feedback);
+    if (canvas.width !== Math.round(cssWidth * dpr) || canvas.height !== Math.round(height * dpr)) {
+      canvas.width = Math.round(cssWidth * dpr);
+      canvas.height = Math.round(height * dpr);
+      canvas.style.height = `${height}px`;
+    }
+    const ctx = canvas.getContext('2d');
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    Timeline.draw(ctx, cssWidth, {
+      duration: view.data.duration_s, beats: view.data.beats, feedback: view.data.feedback, time: t,
+      colours: LIMB_COLOURS,
+    });
+  }
+
+  function formatTime(t) {
+    return t.toFixed(2);
+  }
+
+  // Draws everything at the clock's time now; the result is what drawStage drew.
+  function drawNow(view) {
+    const t = PlaybackClock.time(view.clock);
+    view.lastDrawn = drawStage(view, t);
+    drawTimeline(view, t);
+    $('clock').textContent = `${formatTime(t)} / ${formatTime(view.data.duration_s)} s`;
+    if (!view.scrubbing) $('scrub').value = String(t);
+    $('play').textContent = view.clock.playing ? 'Pause' : 'Play';
+    if (view.firstFrameMs === null) view.firstFrameMs = performance.now();
+    return t;
+  }
+
+  // Redraws on the next animation frame, and keeps doing so while playing.
+  function requestDraw(view) {
+    if (view.frameRequested) return;
+    view.frameRequested = true;
+    requestAnimationFrame(() => {
+      view.frameRequested = false;
+      drawNow(view);
+      if (view.clock.playing) requestDraw(view);
+    });
+  }
+
+  function sizeStage(view) {
+    const dpr = window.devicePixelRatio || 1;
+    const canvas = view.stage;
+    canvas.width = Math.max(Math.round(canvas.clientWidth * dpr), 1);
+    canvas.height = Math.max(Math.round(canvas.clientHeight * dpr), 1);
+  }
+
+  function bindControls(view) {
+    const { clock, stage } = view;
+    $('play').addEventListener('click', () => {
+      if (clock.playing) PlaybackClock.pause(clock);
+      else PlaybackClock.play(clock);
+      requestDraw(view);
+    });
+    const scrub = $('scrub');
+    scrub.max = String(view.data.duration_s);
+    scrub.addEventListener('input', () => {
+      view.scrubbing = true;
+      PlaybackClock.seek(clock, Number(scrub.value));
+      requestDraw(view);
+    });
+    scrub.addEventListener('change', () => { view.scrubbing = false; });
+    const speed = $('speed');
+    for (const s of SPEEDS) {
+      const option = document.createElement('option');
+      option.value = String(s);
+      option.textContent = `${s}x`;
+      option.selected = s === 1;
+      speed.appendChild(option);
+    }
+    speed.addEventListener('change', () => PlaybackClock.setRate(clock, Number(speed.value)));
+    $('reset-view').addEventListener('click', () => { resetCamera(view); requestDraw(view); });
+
+    let drag = null;
+    stage.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY }; stage.setPointerCapture(e.pointerId); });
+    stage.addEventListener('pointermove', (e) => {
+      if (!drag) return;
+      OrbitCamera.orbit(view.camera, e.clientX - drag.x, e.clientY - drag.y);
+      drag = { x: e.clientX, y: e.clientY };
+      requestDraw(view);
+    });
+    stage.addEventListener('pointerup', () => { drag = null; });
+    stage.addEventListener('wheel', (e) => {
+      e.preventDefault();
+      const r = view.scene.radius;
+      OrbitCamera.zoom(view.camera, Math.sign(e.deltaY), 0.2 * r, 20 * r);
+      requestDraw(view);
+    }, { passive: false });
+    stage.addEventListener('dblclick', () => { resetCamera(view); requestDraw(view); });
+
+    const timeline = view.timeline;
+    const seekAt = (e) => {
+      const rect = timeline.getBoundingClientRect();
+      PlaybackClock.seek(clock, Timeline.xToTime(e.clientX - rect.left, view.data.duration_s, rect.width));
+      requestDraw(view);
+    };
+    timeline.addEventListener('pointerdown', (e) => { seekAt(e); timeline.setPointerCapture(e.pointerId); });
+    timeline.addEventListener('pointermove', (e) => { if (e.buttons) seekAt(e); });
+
+    // Space plays and pauses; the arrows step by the finest frame of the page.
+    const step = Math.min(...view.dances.map((d) => d.frame_time));
+    document.addEventListener('keydown', (e) => {
+      if (e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement) return;
+      if (e.key === ' ') {
+        e.preventDefault();
+        $('play').click();
+      } else if (e.key === 'ArrowLeft' || e.key === 'ArrowRight') {
+        PlaybackClock.pause(clock);
+        PlaybackClock.seek(clock, PlaybackClock.time(clock) + (e.key === 'ArrowLeft' ? -step : step));
+        requestDraw(view);
+      }
+    });
+    window.addEventListener('resize', () => { sizeStage(view); requestDraw(view); });
+    if (view.audio) view.audio.addEventListener('ended', () => requestDraw(view));
+  }
+
+  function percent(v) {
+    return v === null ? 'n/a' : `${Math.round(100 * v)} %`;
+  }
+  function ms(v) {
+    return v === null ? 'n/a' : `${v.toFixed(1)} ms`;
+  }
+
+  // The legend and, with feedback, its summary in words.
+  function describe(view) {
+    const { data } = view;
+    const legend = $('legend');
+    for (const name of data.limb_names) {
+      const item = document.createElement('span');
+      item.className = 'limb';
+      item.style.setProperty('--limb', LIMB_COLOURS[name]);
+      item.textContent = name.replace('_', ' ');
+      legend.appendChild(item);
+    }
+    const parts = [data.dances.map((d) => `${d.name} (${d.frames} frames at ${(1 / d.frame_time).toFixed(2)} fps)`).join(', ')];
+    if (data.song) parts.push(`song ${data.song.name} (${data.song.encoding})`);
+    if (data.tempo_bpm) parts.push(`${data.tempo_bpm.toFixed(1)} BPM`);
+    $('subtitle').textContent = parts.join(' · ');
+    const fb = data.feedback;
+    if (!fb) return;
+    const summary = $('feedback');
+    summary.hidden = false;
+    // Built from nodes, not HTML text: labels come from a file.
+    const table = el('table');
+    const head = el('tr');
+    for (const h of ['timing', 'mean |offset|', 'within ±50 ms']) head.appendChild(el('th', h));
+    table.appendChild(head);
+    for (const [when, s] of [['before', fb.summary.before], ['after', fb.summary.after]]) {
+      const row = el('tr');
+      row.append(el('th', when), el('td', ms(s.mean_abs_ms)), el('td', percent(s.within_50ms)));
+      table.appendChild(row);
+    }
+    const worst = fb.worst_passages.map((p) => `${p.start_s.toFixed(1)}–${p.end_s.toFixed(1)} s (${p.mean_abs_offset_ms.toFixed(0)} ms)`);
+    const limbs = fb.limbs.map((l) => `${l.label} ${l.ratio === null ? 'n/a' : `x${l.ratio.toFixed(2)}`}`);
+    summary.append(table, el('p', `worst passages: ${worst.length ? worst.join(', ') : 'none'}`),
+      el('p', `amplitude, enhanced / input: ${limbs.length ? limbs.join(', ') : 'n/a'}`));
+  }
+
+  function el(tag, text) {
+    const node = document.createElement(tag);
+    if (text !== undefined) node.textContent = text;
+    return node;
+  }
+
+  async function start() {
+    const data = readData();
+    document.title = `dancepro view: ${data.dances.map((d) => d.name).join(' | ')}`;
+    const dances = await Promise.all(data.dances.map(MotionData.decodeDance));
+    const audio = $('song');
+    if (data.song) audio.src = data.song.src;
+    const view = {
+      data, dances, audio: data.song ? audio : null,
+      stage: $('stage'), timeline: $('timeline'),
+      poses: dances.map((d) => new Float64Array(d.pointCount * 3)),
+      scene: buildScene(dances), camera: null,
+      clock: PlaybackClock.create(data.duration_s, () => performance.now(), data.song ? audio : null),
+      frameRequested: false, scrubbing: false, firstFrameMs: null, lastDrawn: null,
+    };
+    resetCamera(view);
+    sizeStage(view);
+    describe(view);
+    bindControls(view);
+    drawNow(view);
+    return view;
+  }
+
+  return { start, drawNow, LIMB_COLOURS };
+})();
+
+// The handle the test hook and the bench use: `ready` resolves to the view once the first frame
+// is drawn.
+window.danceproView = { ready: Viewer.start() };
+window.danceproView.ready.catch((e) => PageErrors.add(e && e.stack ? e.stack : e));

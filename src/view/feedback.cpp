@@ -56,8 +56,8 @@ class Checker {
   }
 
   std::string text(const json& value, const std::string& where) const {
-    if (!value.is_string() || value.get_ref<const std::string&>().empty())
-      fail(where, "expected a non-empty string, got " + type_of(value));
+    if (!value.is_string()) fail(where, "expected a string, got " + type_of(value));
+    if (value.get_ref<const std::string&>().empty()) fail(where, "must not be empty");
     return value.get<std::string>();
   }
 
@@ -72,7 +72,9 @@ class Checker {
   static std::string type_of(const json& value) {
     if (value.is_number()) return "a number";
     if (value.is_null()) return "null";
-    return std::string("a ") + value.type_name();
+    if (value.is_array()) return "a list";
+    if (value.is_object()) return "an object";
+    return std::string("a ") + value.type_name();  // "a string", "a boolean"
   }
   static std::string format(double v) {
     std::ostringstream out;

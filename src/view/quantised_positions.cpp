@@ -50,27 +50,37 @@ std::vector<Eigen::Vector3d> dequantise_positions(const QuantisedPositions& quan
 }
 
 std::vector<std::uint8_t> pack_steps(const QuantisedPositions& quantised) {
-  const std::size_t row = static_cast<std::size_t>(quantised.points) * 3;
-  std::vector<std::uint8_t> bytes(quantised.steps.size() * 2);
-  for (std::size_t i = 0; i < quantised.steps.size(); ++i) {
-    const int previous = i >= row ? quantised.steps[i - row] : 0;
-    // Two's complement wrap-around: the difference of two int16 modulo 2^16.
-    const auto delta = static_cast<std::uint16_t>(quantised.steps[i] - previous);
-    bytes[2 * i] = static_cast<std::uint8_t>(delta & 0xff);
-    bytes[2 * i + 1] = static_cast<std::uint8_t>(delta >> 8);
+  const std::size_t frames = static_cast<std::size_t>(quantised.frames);
+  const std::size_t channels = static_cast<std::size_t>(quantised.points) * 3;
+  const std::size_t n = frames * channels;
+  std::vector<std::uint8_t> bytes(2 * n);
+  // Channel by channel (each coordinate's track over time), low bytes first, then high bytes.
+  for (std::size_t c = 0, k = 0; c < channels; ++c) {
+    std::int16_t previous = 0;
+    for (std::size_t t = 0; t < frames; ++t, ++k) {
+      const std::int16_t step = quantised.steps[t * channels + c];
+      // Two's complement wrap-around: the difference of two int16 modulo 2^16.
+      const auto delta = static_cast<std::uint16_t>(step - previous);
+      bytes[k] = static_cast<std::uint8_t>(delta & 0xff);
+      bytes[n + k] = static_cast<std::uint8_t>(delta >> 8);
+      previous = step;
+    }
   }
   return bytes;
 }
 
 std::vector<std::int16_t> unpack_steps(std::span<const std::uint8_t> bytes, int frames, int points) {
-  const std::size_t row = static_cast<std::size_t>(points) * 3;
-  if (frames < 0 || points < 1 || bytes.size() != static_cast<std::size_t>(frames) * row * 2)
+  const std::size_t channels = static_cast<std::size_t>(points) * 3;
+  if (frames < 0 || points < 1 || bytes.size() != static_cast<std::size_t>(frames) * channels * 2)
     throw std::invalid_argument("unpack_steps: the byte count is not frames x points x 6");
-  std::vector<std::int16_t> steps(bytes.size() / 2);
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    const auto delta = static_cast<std::uint16_t>(bytes[2 * i] | (bytes[2 * i + 1] << 8));
-    const auto previous = static_cast<std::uint16_t>(i >= row ? steps[i - row] : 0);
-    steps[i] = static_cast<std::int16_t>(static_cast<std::uint16_t>(previous + delta));
+  const std::size_t n = bytes.size() / 2;
+  std::vector<std::int16_t> steps(n);
+  for (std::size_t c = 0, k = 0; c < channels; ++c) {
+    std::uint16_t running = 0;
+    for (std::size_t t = 0; t < static_cast<std::size_t>(frames); ++t, ++k) {
+      running = static_cast<std::uint16_t>(running + (bytes[k] | (bytes[n + k] << 8)));
+      steps[t * channels + c] = static_cast<std::int16_t>(running);
+    }
   }
   return steps;
 }

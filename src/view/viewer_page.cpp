@@ -62,7 +62,7 @@ json dance_json(const EncodedDance& d) {
           {"limbs", d.limbs.empty() ? json(nullptr) : json(d.limbs)},
           {"origin", {d.origin.x(), d.origin.y(), d.origin.z()}},
           {"scale", d.scale},
-          {"encoding", "gzip-int16le-delta"},
+          {"encoding", "gzip-int16-delta-planes"},
           {"positions", d.positions_base64}};
 }
 

@@ -18,6 +18,7 @@ dancepro_test_suite(audio SOURCES
   feature_preset_test.cpp
   music_features_test.cpp
   features_tool_test.cpp
+  encode_test.cpp
 )
 if(TARGET test_audio)
   # The tool test runs build/bin/features.

@@ -7,4 +7,6 @@ dancepro_test_suite(io SOURCES
   hashing_test.cpp
   png_test.cpp
   utf8_test.cpp
+  base64_test.cpp
+  gzip_test.cpp
 )

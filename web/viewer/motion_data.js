@@ -2,8 +2,8 @@
 // Pure functions (no DOM), loaded by the page as a classic script and by `node --test` as a module.
 //
 // A dance's positions are int16 steps on a grid (p = origin + scale * q, one scale and origin per
-// dance), stored as frame-to-frame differences modulo 2^16, little-endian, gzip-compressed and
-// base64-encoded (include/dancepro/view/quantised_positions.hpp says why).
+// dance), stored per coordinate track as differences modulo 2^16 in a low and a high byte plane,
+// gzip-compressed and base64-encoded (include/dancepro/view/quantised_positions.hpp says why).
 'use strict';
 
 const MotionData = (() => {
@@ -21,20 +21,23 @@ const MotionData = (() => {
     return new Uint8Array(await new Response(stream).arrayBuffer());
   }
 
-  // Packed differences -> positions (Float32Array, frames x points x 3). The running sum lives in
-  // an Int16Array, whose stores wrap modulo 2^16 exactly as the writer's differences did.
+  // Packed differences -> positions (Float32Array, frames x points x 3). Each coordinate's track
+  // comes whole, its differences split into a low-byte plane and a high-byte plane; the running
+  // sum lives in an Int16Array, whose stores wrap modulo 2^16 as the writer's differences did.
   function dequantise(bytes, frames, points, origin, scale) {
-    const row = points * 3;
-    if (bytes.length !== frames * row * 2) {
-      throw new Error(`positions hold ${bytes.length} bytes, expected ${frames * row * 2}`);
+    const channels = points * 3;
+    const n = frames * channels;
+    if (bytes.length !== 2 * n) {
+      throw new Error(`positions hold ${bytes.length} bytes, expected ${2 * n}`);
     }
-    const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-    const steps = new Int16Array(row);
-    const out = new Float32Array(frames * row);
-    for (let t = 0, k = 0; t < frames; t++) {
-      for (let c = 0; c < row; c++, k++) {
-        steps[c] = steps[c] + view.getInt16(2 * k, true);
-        out[k] = origin[c % 3] + scale * steps[c];
+    const running = new Int16Array(1);
+    const out = new Float32Array(n);
+    for (let c = 0, k = 0; c < channels; c++) {
+      running[0] = 0;
+      const o = origin[c % 3];
+      for (let t = 0; t < frames; t++, k++) {
+        running[0] += bytes[k] | (bytes[n + k] << 8);
+        out[t * channels + c] = o + scale * running[0];
       }
     }
     return out;
@@ -42,7 +45,7 @@ const MotionData = (() => {
 
   // A data block entry -> a dance ready to draw: its fields plus `positions`.
   async function decodeDance(entry) {
-    if (entry.encoding !== 'gzip-int16le-delta') {
+    if (entry.encoding !== 'gzip-int16-delta-planes') {
       throw new Error(`${entry.name}: unknown positions encoding ${entry.encoding}`);
     }
     const bytes = await gunzip(base64ToBytes(entry.positions));

@@ -42,6 +42,12 @@ const TestHook = (() => {
           dances: view.lastDrawn.map((d) => ({ s: d.s, pose: Array.from(d.pose), screen: d.screen, segments: d.segments })),
         };
       });
+      result.timeline = {
+        rows: Timeline.layout(view.data.feedback).rows.map((r) => r.kind),
+        height: view.timeline.height,
+        beats: view.data.beats.length,
+      };
+      result.feedback_shown = !document.getElementById('feedback').hidden;
       const audio = document.getElementById('song');
       if (view.data.song) await audioSettled(audio, 5000);
       result.audio = {

@@ -6,10 +6,13 @@
 // error by half a step per coordinate, scale / 2 (√3 · scale / 2 per point): 0.6 ‰ of a
 // 40-unit-wide dance floor is 0.0006 units, far below what a screen shows.
 //
-// Packed, frame t holds q[t] − q[t − 1] (q[−1] = 0) in 16-bit two's complement, little-endian:
-// the difference wraps modulo 2^16 and the running sum unwraps it, so the step is exact whatever
-// the motion, while slow joints make long runs of small values that gzip shrinks about 3×
-// (an AIST++ dance: 0.22 bytes per coordinate instead of 0.7 for q itself; docs/view.md).
+// Packed, each coordinate's track over time (channel c = 3 · point + axis) holds
+// q[t] − q[t − 1] (q[−1] = 0) in 16-bit two's complement: the difference wraps modulo 2^16 and
+// the running sum unwraps it, so the grid is kept exactly whatever the motion. The tracks come
+// one after the other, all low bytes first and then all high bytes (byte planes): mocap moves
+// little from frame to frame, so the high plane is mostly 0x00 and 0xff and each plane holds
+// runs that gzip finds. On an AIST++ dance that is 0.84 bytes per coordinate after gzip, against
+// 1.46 for q itself as int16 and 1.25 for the differences frame by frame (docs/view.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -37,7 +40,7 @@ QuantisedPositions quantise_positions(std::span<const Eigen::Vector3d> positions
 // origin + scale · q for every coordinate, frames × points.
 std::vector<Eigen::Vector3d> dequantise_positions(const QuantisedPositions& quantised);
 
-// The packed bytes (frame differences, int16 little-endian): 6 bytes per point per frame.
+// The packed bytes (per-channel differences in two byte planes): 6 bytes per point per frame.
 std::vector<std::uint8_t> pack_steps(const QuantisedPositions& quantised);
 // The steps back from pack_steps' bytes; throws std::invalid_argument for a byte count that is
 // not frames × points × 6.

@@ -6,14 +6,20 @@ const assert = require('node:assert/strict');
 const zlib = require('node:zlib');
 const MotionData = require('../motion_data.js');
 
-// The writer's packing (quantised_positions.cpp, pack_steps): frame differences of int16 steps,
-// modulo 2^16, little-endian.
+// The writer's packing (quantised_positions.cpp, pack_steps): per coordinate track, differences
+// of the int16 steps modulo 2^16, low bytes of every track first, then the high bytes.
 function pack(steps, points) {
-  const row = points * 3;
-  const bytes = Buffer.alloc(steps.length * 2);
-  for (let i = 0; i < steps.length; i++) {
-    const previous = i >= row ? steps[i - row] : 0;
-    bytes.writeUInt16LE((steps[i] - previous) & 0xffff, 2 * i);
+  const channels = points * 3;
+  const frames = steps.length / channels;
+  const n = steps.length;
+  const bytes = Buffer.alloc(2 * n);
+  for (let c = 0, k = 0; c < channels; c++) {
+    for (let t = 0; t < frames; t++, k++) {
+      const previous = t > 0 ? steps[(t - 1) * channels + c] : 0;
+      const delta = (steps[t * channels + c] - previous) & 0xffff;
+      bytes[k] = delta & 0xff;
+      bytes[n + k] = delta >> 8;
+    }
   }
   return bytes;
 }
@@ -46,7 +52,7 @@ test('decodeDance goes from the data block entry to positions', async () => {
   const steps = [1, 2, 3, 4, 5, 6, -1, -2, -3, -4, -5, -6];
   const entry = {
     name: 'a.bvh', frames: 2, frame_time: 1 / 60, points: ['Hips', 'Spine'], origin: [0, 0, 0], scale: 2,
-    encoding: 'gzip-int16le-delta', positions: zlib.gzipSync(pack(steps, 2)).toString('base64'),
+    encoding: 'gzip-int16-delta-planes', positions: zlib.gzipSync(pack(steps, 2)).toString('base64'),
   };
   const dance = await MotionData.decodeDance(entry);
   assert.equal(dance.pointCount, 2);

@@ -44,9 +44,16 @@ test('orbit keeps the pitch short of the poles and zoom within its limits', () =
 });
 
 test('fitDistance puts a sphere of the radius just inside the view', () => {
-  const camera = OrbitCamera.create([0, 0, 0], OrbitCamera.fitDistance(2, 0.7));
+  const radius = 2;
+  const camera = OrbitCamera.create([0, 0, 0], 0);
+  camera.distance = OrbitCamera.fitDistance(radius, camera.fov);
   camera.pitch = 0;
-  // The sphere's tangent from the eye makes half the field of view with the view direction.
+  // The sphere's topmost silhouette point, where the tangent from the eye touches it: it lands
+  // on the top edge of the viewport.
   const d = camera.distance;
-  close(Math.asin(2 / d), 0.35);
+  const tangent = Math.sqrt(d * d - radius * radius);
+  const y = (tangent * radius) / d;
+  const z = d - (tangent * tangent) / d;
+  const [, sy] = OrbitCamera.projector(camera, 800, 600)(0, y, z);
+  close(sy, 0, 1e-6);
 });

@@ -61,6 +61,7 @@ json dance_json(const EncodedDance& d) {
           {"tips", tips},
           {"limbs", d.limbs.empty() ? json(nullptr) : json(d.limbs)},
           {"origin", {d.origin.x(), d.origin.y(), d.origin.z()}},
+          {"box", {{"min", {d.box_min.x(), d.box_min.y(), d.box_min.z()}}, {"max", {d.box_max.x(), d.box_max.y(), d.box_max.z()}}}},
           {"scale", d.scale},
           {"encoding", "gzip-int16-delta-planes"},
           {"positions", d.positions_base64}};
@@ -82,6 +83,11 @@ EncodedDance encode_dance(const std::string& name, const DancePoints& points, st
   const QuantisedPositions quantised = quantise_positions(points.positions, points.point_count());
   dance.origin = quantised.origin;
   dance.scale = quantised.scale;
+  dance.box_min = dance.box_max = points.positions.front();
+  for (const Eigen::Vector3d& p : points.positions) {
+    dance.box_min = dance.box_min.cwiseMin(p);
+    dance.box_max = dance.box_max.cwiseMax(p);
+  }
   dance.positions_base64 = io::base64_encode(io::gzip_compress(pack_steps(quantised)));
   return dance;
 }

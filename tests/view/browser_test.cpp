@@ -4,6 +4,7 @@
 // installed (scripts/setup.sh installs it).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -37,11 +38,6 @@ std::optional<std::string> chromium_binary() {
                       "installs Debian's chromium)";                                                  \
     if (!audio::have_decoder()) GTEST_SKIP() << "this build has no audio decoder";                   \
   } while (0)
-
-// The suite's shared page, made once (SetUpTestSuite).
-#define VIEW_REQUIRE_PAGE()  \
-  VIEW_REQUIRE_BROWSER();    \
-  ASSERT_NE(result_, nullptr) << "the page was not made or not opened"
 
 std::string unescape_html(std::string text) {
   for (const auto& [entity, character] : {std::pair{"&quot;", "\""}, {"&lt;", "<"}, {"&gt;", ">"}, {"&amp;", "&"}}) {
@@ -129,109 +125,94 @@ double max_difference(const std::vector<double>& a, const std::vector<double>& b
   return worst;
 }
 
-class ViewerInBrowser : public ::testing::Test {
- protected:
-  // A val dance at exactly 60 fps and the same dance at 120 fps (motion::resample copies every
-  // 60 fps frame to an even 120 fps frame), side by side with the song.
-  static void SetUpTestSuite() {
-    if (!chromium_binary() || !audio::have_decoder()) return;
-    dir_ = new fs::path(dancepro::test::output_dir("browser"));
-    test::write_resampled(test::val_dance(), 60, *dir_ / "dance60.bvh");
-    test::write_resampled(*dir_ / "dance60.bvh", 120, *dir_ / "dance120.bvh");
-    const test::ToolRun run =
-        test::run_view({"--dance", (*dir_ / "dance60.bvh").string(), "--compare", (*dir_ / "dance120.bvh").string(),
-                        "--music", test::val_song().string(), "--out", (*dir_ / "page.html").string()});
-    ASSERT_EQ(run.code, 0) << run.output;
-    data_ = new nlohmann::json(test::page_data(test::read_text(*dir_ / "page.html")));
-    result_ = new nlohmann::json(open_in_browser(*dir_ / "page.html", kTimes));
-  }
-  static void TearDownTestSuite() {
-    delete dir_;
-    delete data_;
-    delete result_;
-  }
+// Frame times of the 60 fps dance (k / 60: frame k, and frame 2k at 120 fps), times between
+// frames, and one past the end of the dances (which hold their last frame).
+constexpr double k60 = 1.0 / 60;
+const std::vector<double> kSeekTimes = {0.0, 90 * k60, 1.2345, 2.0, 300 * k60, 6.789, 479 * k60, 30.0};
 
-  // Frame times of the 60 fps dance (k / 60: frame k, and frame 2k at 120 fps), times between
-  // frames, and one past the end of the dances (which hold their last frame).
-  static constexpr double k60 = 1.0 / 60;
-  static inline const std::vector<double> kTimes = {0.0, 90 * k60, 1.2345, 2.0, 300 * k60, 6.789, 479 * k60, 30.0};
-
-  static inline fs::path* dir_ = nullptr;
-  static inline nlohmann::json* data_ = nullptr;
-  static inline nlohmann::json* result_ = nullptr;
-};
-
-TEST_F(ViewerInBrowser, RunsWithoutAScriptError) {
-  VIEW_REQUIRE_PAGE();
-  const nlohmann::json& r = *result_;
-  EXPECT_EQ(r["done"], true);
-  EXPECT_EQ(r["errors"], nlohmann::json::array()) << r["errors"].dump();
-  EXPECT_TRUE(r["first_frame_ms"].is_number());
-  ASSERT_EQ(r["seeks"].size(), kTimes.size());
-  // Every bone of both figures was drawn (point 0, the root, ends no bone).
-  for (const auto& seek : r["seeks"])
-    for (const auto& dance : seek["dances"]) EXPECT_EQ(dance["segments"], 31) << seek["time"];
+std::vector<double> numbers(const nlohmann::json& values) {
+  std::vector<double> out;
+  for (const auto& v : values) out.push_back(v.get<double>());
+  return out;
 }
 
-TEST_F(ViewerInBrowser, ShowsTheFkOfEachDanceAtTheSeekTime) {
-  VIEW_REQUIRE_PAGE();
-  const ExpectedDance dances[] = {expected_dance(*dir_ / "dance60.bvh", (*data_)["dances"][0]),
-                                  expected_dance(*dir_ / "dance120.bvh", (*data_)["dances"][1])};
-  for (std::size_t k = 0; k < kTimes.size(); ++k) {
-    const nlohmann::json& seek = (*result_)["seeks"][k];
-    EXPECT_EQ(seek["clock"].get<double>(), std::min(kTimes[k], (*data_)["duration_s"].get<double>()));
-    for (int d = 0; d < 2; ++d) {
-      const nlohmann::json& shown = seek["dances"][d];
-      EXPECT_EQ(shown["s"].get<double>(),
-                std::min(std::max(kTimes[k] / dances[d].points.frame_time, 0.0), dances[d].points.frames - 1.0));
-      EXPECT_LE(max_difference(dances[d].pose(kTimes[k]), shown["pose"]), dances[d].tolerance)
-          << "dance " << d << " at " << kTimes[k] << " s";
+// One page and one browser run (about ten seconds) serve the checks below, each a section that
+// names what it checks: a val dance at exactly 60 fps and the same dance at 120 fps
+// (motion::resample copies each 60 fps frame to an even 120 fps frame), side by side.
+TEST(ViewerInBrowser, ShowsEachDanceAtItsOwnRateOnOneClock) {
+  VIEW_REQUIRE_BROWSER();
+  const fs::path dir = dancepro::test::output_dir("browser");
+  test::write_resampled(test::val_dance(), 60, dir / "dance60.bvh");
+  test::write_resampled(dir / "dance60.bvh", 120, dir / "dance120.bvh");
+  const test::ToolRun run = test::run_view({"--dance", (dir / "dance60.bvh").string(), "--compare",
+                                            (dir / "dance120.bvh").string(), "--out", (dir / "page.html").string()});
+  ASSERT_EQ(run.code, 0) << run.output;
+  const nlohmann::json data = test::page_data(test::read_text(dir / "page.html"));
+  const nlohmann::json r = open_in_browser(dir / "page.html", kSeekTimes);
+  const ExpectedDance dances[] = {expected_dance(dir / "dance60.bvh", data["dances"][0]),
+                                  expected_dance(dir / "dance120.bvh", data["dances"][1])};
+
+  {
+    SCOPED_TRACE("no script error, and every bone of both figures drawn at every time");
+    EXPECT_EQ(r["done"], true);
+    EXPECT_EQ(r["errors"], nlohmann::json::array()) << r["errors"].dump();
+    EXPECT_TRUE(r["first_frame_ms"].is_number());
+    ASSERT_EQ(r["seeks"].size(), kSeekTimes.size());
+    for (const auto& seek : r["seeks"])
+      for (const auto& dance : seek["dances"]) EXPECT_EQ(dance["segments"], 31) << seek["time"];  // the root ends none
+  }
+  {
+    SCOPED_TRACE("the pose shown at a seek time is the FK of the file at that time");
+    for (std::size_t k = 0; k < kSeekTimes.size(); ++k) {
+      const nlohmann::json& seek = r["seeks"][k];
+      EXPECT_EQ(seek["clock"].get<double>(), std::min(kSeekTimes[k], data["duration_s"].get<double>()));
+      for (int d = 0; d < 2; ++d) {
+        const nlohmann::json& shown = seek["dances"][d];
+        EXPECT_EQ(shown["s"].get<double>(), std::min(std::max(kSeekTimes[k] / dances[d].points.frame_time, 0.0),
+                                                     dances[d].points.frames - 1.0));
+        EXPECT_LE(max_difference(dances[d].pose(kSeekTimes[k]), shown["pose"]), dances[d].tolerance)
+            << "dance " << d << " at " << kSeekTimes[k] << " s";
+      }
     }
   }
-}
-
-TEST_F(ViewerInBrowser, Keeps120And60FpsInSync) {
-  VIEW_REQUIRE_PAGE();
-  const ExpectedDance at60 = expected_dance(*dir_ / "dance60.bvh", (*data_)["dances"][0]);
-  const ExpectedDance at120 = expected_dance(*dir_ / "dance120.bvh", (*data_)["dances"][1]);
-  EXPECT_EQ(at120.points.frames, 2 * at60.points.frames - 1);
-  for (const double t : {90 * k60, 300 * k60, 479 * k60}) {
-    const std::size_t k = static_cast<std::size_t>(std::find(kTimes.begin(), kTimes.end(), t) - kTimes.begin());
-    const nlohmann::json& seek = (*result_)["seeks"][k];
-    // The files hold the same motion at these times (up to the writer's 6 decimals of angle)…
-    const double files_differ = max_difference(at60.pose(t), at120.pose(t));
-    EXPECT_LT(files_differ, 1e-4) << t;
-    // …so the two figures show the same pose, each from its own frames: frame k at 60 fps and
-    // frame 2k at 120 fps. A clock that counted frames instead of time would put the 120 fps
-    // figure at half the time.
-    std::vector<double> shown60, shown120;
-    for (const auto& v : seek["dances"][0]["pose"]) shown60.push_back(v.get<double>());
-    for (const auto& v : seek["dances"][1]["pose"]) shown120.push_back(v.get<double>());
-    EXPECT_LE(max_difference(shown60, shown120), at60.tolerance + at120.tolerance + files_differ) << t;
+  {
+    SCOPED_TRACE("the 120 fps and the 60 fps figure stay in sync");
+    EXPECT_EQ(dances[1].points.frames, 2 * dances[0].points.frames - 1);
+    for (const double t : {90 * k60, 300 * k60, 479 * k60}) {
+      const auto k = static_cast<std::size_t>(std::find(kSeekTimes.begin(), kSeekTimes.end(), t) - kSeekTimes.begin());
+      const nlohmann::json& seek = r["seeks"][k];
+      // The files hold the same motion at these times (up to the writer's 6 decimals of angle)…
+      const double files_differ = max_difference(dances[0].pose(t), dances[1].pose(t));
+      EXPECT_LT(files_differ, 1e-4) << t;
+      // …so the figures show the same pose, each from its own frames: frame k at 60 fps, frame 2k
+      // at 120 fps. A clock that counted frames instead of time would put one at twice the time.
+      EXPECT_LE(max_difference(numbers(seek["dances"][0]["pose"]), numbers(seek["dances"][1]["pose"])),
+                dances[0].tolerance + dances[1].tolerance + files_differ)
+          << t;
+    }
+  }
+  {
+    SCOPED_TRACE("the figures move between two times");
+    const nlohmann::json& a = r["seeks"][1]["dances"][0];  // 1.5 s
+    const nlohmann::json& b = r["seeks"][3]["dances"][0];  // 2.0 s
+    EXPECT_GT(max_difference(numbers(a["pose"]), numbers(b["pose"])), 1000 * dances[0].tolerance);
+    EXPECT_GT(max_difference(numbers(a["screen"]), numbers(b["screen"])), 5.0);  // pixels
   }
 }
 
-TEST_F(ViewerInBrowser, TheFiguresMoveBetweenTwoTimes) {
-  VIEW_REQUIRE_PAGE();
-  const nlohmann::json& seeks = (*result_)["seeks"];
-  const ExpectedDance at60 = expected_dance(*dir_ / "dance60.bvh", (*data_)["dances"][0]);
-  std::vector<double> a, b;
-  for (const auto& v : seeks[1]["dances"][0]["pose"]) a.push_back(v.get<double>());
-  for (const auto& v : seeks[3]["dances"][0]["pose"]) b.push_back(v.get<double>());
-  // 1.5 s and 2.0 s apart in a dance: far more than the page's rounding.
-  EXPECT_GT(max_difference(a, b), 1000 * at60.tolerance);
-  std::vector<double> screen_a, screen_b;
-  for (const auto& v : seeks[1]["dances"][0]["screen"]) screen_a.push_back(v.get<double>());
-  for (const auto& v : seeks[3]["dances"][0]["screen"]) screen_b.push_back(v.get<double>());
-  EXPECT_GT(max_difference(screen_a, screen_b), 5.0);  // pixels
-}
-
-TEST_F(ViewerInBrowser, TheAudioElementHoldsTheSong) {
-  VIEW_REQUIRE_PAGE();
-  const nlohmann::json& audio = (*result_)["audio"];
+TEST(ViewerInBrowser, HoldsTheOriginalSongInTheAudioElement) {
+  VIEW_REQUIRE_BROWSER();
+  const fs::path dir = dancepro::test::output_dir("browser-song");
+  const test::ToolRun run = test::run_view({"--dance", test::val_dance().string(), "--music",
+                                            test::val_song().string(), "--out", (dir / "page.html").string()});
+  ASSERT_EQ(run.code, 0) << run.output;
+  const nlohmann::json data = test::page_data(test::read_text(dir / "page.html"));
+  const nlohmann::json r = open_in_browser(dir / "page.html", {1.0});
+  EXPECT_EQ(r["errors"], nlohmann::json::array()) << r["errors"].dump();
+  const nlohmann::json& audio = r["audio"];
   EXPECT_EQ(audio["present"], true);
   EXPECT_EQ(audio["src_prefix"], "data:audio/mpeg;base64,");
-  EXPECT_EQ(audio["src_length"].get<std::size_t>(), (*data_)["song"]["src"].get<std::string>().size());
+  EXPECT_EQ(audio["src_length"].get<std::size_t>(), data["song"]["src"].get<std::string>().size());
   EXPECT_EQ(audio["error"], nullptr);
   ASSERT_TRUE(audio["duration_s"].is_number()) << audio.dump();
   // Decoders differ on an MP3's encoder delay and padding: up to three 1152-sample frames.
@@ -239,7 +220,7 @@ TEST_F(ViewerInBrowser, TheAudioElementHoldsTheSong) {
               3 * 1152 / 44100.0);
 }
 
-TEST(ViewerInBrowserWithFeedback, PlaysAnOpusSongAndDrawsTheFeedbackTimeline) {
+TEST(ViewerInBrowser, PlaysAReencodedSongAndDrawsTheFeedbackTimeline) {
   VIEW_REQUIRE_BROWSER();
   const fs::path dir = dancepro::test::output_dir("browser-feedback");
   const test::ToolRun run = test::run_view({"--dance", test::val_dance().string(), "--music", test::val_song().string(),

@@ -23,21 +23,21 @@ const MotionData = (() => {
 
   // Packed differences -> positions (Float32Array, frames x points x 3). Each coordinate's track
   // comes whole, its differences split into a low-byte plane and a high-byte plane; the running
-  // sum lives in an Int16Array, whose stores wrap modulo 2^16 as the writer's differences did.
+  // sum wraps modulo 2^16 as the writer's differences did.
   function dequantise(bytes, frames, points, origin, scale) {
     const channels = points * 3;
     const n = frames * channels;
     if (bytes.length !== 2 * n) {
       throw new Error(`positions hold ${bytes.length} bytes, expected ${2 * n}`);
     }
-    const running = new Int16Array(1);
     const out = new Float32Array(n);
     for (let c = 0, k = 0; c < channels; c++) {
-      running[0] = 0;
       const o = origin[c % 3];
-      for (let t = 0; t < frames; t++, k++) {
-        running[0] += bytes[k] | (bytes[n + k] << 8);
-        out[t * channels + c] = o + scale * running[0];
+      let running = 0;
+      for (let i = c; i < n; i += channels, k++) {
+        // (x << 16) >> 16 keeps the low 16 bits as a signed number: the sum modulo 2^16.
+        running = ((running + (bytes[k] | (bytes[n + k] << 8))) << 16) >> 16;
+        out[i] = o + scale * running;
       }
     }
     return out;
@@ -75,19 +75,6 @@ const MotionData = (() => {
     return s;
   }
 
-  // The box around every position of a dance: { min: [x, y, z], max: [x, y, z] }.
-  function bounds(positions) {
-    const min = [Infinity, Infinity, Infinity];
-    const max = [-Infinity, -Infinity, -Infinity];
-    for (let k = 0; k < positions.length; k++) {
-      const c = k % 3;
-      const v = positions[k];
-      if (v < min[c]) min[c] = v;
-      if (v > max[c]) max[c] = v;
-    }
-    return { min, max };
-  }
-
   // The x shift that puts each dance beside the one before (a gap of `gap` between boxes), the
   // row centred on x = 0, and the z shift that centres each box on z = 0.
   function sideBySide(boxes, gap) {
@@ -101,7 +88,7 @@ const MotionData = (() => {
     });
   }
 
-  return { base64ToBytes, gunzip, dequantise, decodeDance, frameAtTime, poseAt, bounds, sideBySide };
+  return { base64ToBytes, gunzip, dequantise, decodeDance, frameAtTime, poseAt, sideBySide };
 })();
 
 if (typeof module === 'object') module.exports = MotionData;

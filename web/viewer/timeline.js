@@ -8,7 +8,7 @@ const Timeline = (() => {
   const AXIS_HEIGHT = 34;
   const OFFSET_HEIGHT = 90;
   const LIMB_HEIGHT = 26;
-  const LABEL_WIDTH = 132; // the left margin that holds the row labels
+  const LABEL_WIDTH = 150; // the left margin that holds the row labels
   const OFFSET_RANGE_MS = 150; // offsets beyond ±150 ms are drawn at the edge
 
   // Rows top to bottom: { kind: 'axis' | 'offsets' | 'limb', y, height, limb? }.
@@ -46,14 +46,23 @@ const Timeline = (() => {
   }
 
   // An amplitude ratio (enhanced / input) -> a bar from the row's centre line: up for > 1 (the
-  // enhancement moves that limb more: extend it), down for < 1, length by log2 so that x2 and
-  // x0.5 are equally long; a ratio of 4 or 1/4 fills the half row.
+  // enhancement moves that limb more: extend it), down for < 1, length by log ratio so that x1.5
+  // and x(1/1.5) are equally long; x1.5 or more (1/1.5 or less) fills the half row, since the
+  // corrections worth showing a dancer are tens of percent.
+  const FULL_RATIO = 1.5;
   function ratioBar(ratio, row) {
     const half = row.height / 2 - 2;
     const centre = row.y + row.height / 2;
-    const v = Math.max(-1, Math.min(1, Math.log2(ratio) / 2));
+    const v = Math.max(-1, Math.min(1, Math.log(ratio) / Math.log(FULL_RATIO)));
     const length = Math.abs(v) * half;
     return v >= 0 ? { y: centre - length, height: length } : { y: centre, height: length };
+  }
+
+  // "+21 %" for a ratio of 1.21, "-3 %" for 0.97.
+  function ratioLabel(ratio) {
+    if (ratio === null) return 'n/a';
+    const percent = Math.round(100 * (ratio - 1));
+    return `${percent > 0 ? '+' : ''}${percent} %`;
   }
 
   // Seconds between axis labels: the smallest of 1, 2, 5, 10, 20, 30, 60 that leaves at least
@@ -156,8 +165,7 @@ const Timeline = (() => {
 
   function drawLimb(ctx, row, width, limb, x, colour) {
     ctx.fillStyle = '#444';
-    const overall = limb.ratio === null ? 'n/a' : `x${limb.ratio.toFixed(2)}`;
-    ctx.fillText(`${limb.label} ${overall}`, 8, row.y + row.height / 2);
+    ctx.fillText(`${limb.label} ${ratioLabel(limb.ratio)}`, 8, row.y + row.height / 2);
     ctx.strokeStyle = '#ddd';
     ctx.lineWidth = 1;
     ctx.beginPath();
@@ -173,7 +181,7 @@ const Timeline = (() => {
     }
   }
 
-  return { layout, timeToX, xToTime, offsetToY, ratioBar, tickStep, draw, LABEL_WIDTH, OFFSET_RANGE_MS };
+  return { layout, timeToX, xToTime, offsetToY, ratioBar, ratioLabel, tickStep, draw, LABEL_WIDTH, OFFSET_RANGE_MS, FULL_RATIO };
 })();
 
 if (typeof module === 'object') module.exports = Timeline;

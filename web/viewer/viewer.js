@@ -24,26 +24,32 @@ const Viewer = (() => {
     return data;
   }
 
-  // Everything the scene needs that does not change with time: boxes, offsets, scale, camera.
+  // Everything the scene needs that does not change with time: boxes, offsets, floor, extents.
   function buildScene(dances) {
-    const boxes = dances.map((d) => MotionData.bounds(d.positions));
+    const boxes = dances.map((d) => d.box);
     const floor = Math.min(...boxes.map((b) => b.min[1]));
     const height = Math.max(...boxes.map((b) => b.max[1] - floor), 1e-6);
     const offsets = MotionData.sideBySide(boxes, 0.35 * height);
-    let half = 0;
+    let halfWidth = 0;
+    let halfDepth = 0;
     boxes.forEach((b, i) => {
-      half = Math.max(half, Math.abs(b.min[0] + offsets[i][0]), Math.abs(b.max[0] + offsets[i][0]));
-      half = Math.max(half, Math.abs(b.min[2] + offsets[i][2]), Math.abs(b.max[2] + offsets[i][2]));
+      halfWidth = Math.max(halfWidth, Math.abs(b.min[0] + offsets[i][0]), Math.abs(b.max[0] + offsets[i][0]));
+      halfDepth = Math.max(halfDepth, Math.abs(b.min[2] + offsets[i][2]), Math.abs(b.max[2] + offsets[i][2]));
     });
-    const target = [0, floor + 0.45 * height, 0];
-    const radius = 0.6 * Math.hypot(2 * half, height);
-    return { boxes, floor, height, offsets, half, target, radius };
+    const target = [0, floor + 0.5 * height, 0];
+    const radius = Math.hypot(halfWidth, halfDepth, height / 2);
+    return { boxes, floor, height, offsets, halfWidth, halfDepth, half: Math.max(halfWidth, halfDepth), target, radius };
   }
 
+  // The camera in front of the row of dancers, at the distance where the row's width and the
+  // figures' height fill the stage with a margin (the stage's aspect decides which one binds).
   function resetCamera(view) {
-    const { target, radius } = view.scene;
+    const { target, height, halfWidth, halfDepth } = view.scene;
     const camera = OrbitCamera.create(target, 0);
-    camera.distance = OrbitCamera.fitDistance(radius, camera.fov);
+    const aspect = view.stage.width / Math.max(view.stage.height, 1);
+    const tan = Math.tan(camera.fov / 2);
+    const fit = Math.max(height / 2 / tan, halfWidth / (tan * aspect));
+    camera.distance = 1.15 * fit + halfDepth;
     view.camera = camera;
   }
 
@@ -69,6 +75,28 @@ const Viewer = (() => {
         ctx.lineTo(q[0], q[1]);
       }
     }
+    ctx.stroke();
+  }
+
+  // Each bone's shadow straight down on the floor: where the dancer stands, and how high a jump.
+  function drawShadows(ctx, project, view) {
+    ctx.strokeStyle = 'rgba(0, 0, 0, 0.10)';
+    ctx.lineWidth = 3;
+    ctx.lineCap = 'round';
+    ctx.beginPath();
+    view.dances.forEach((dance, i) => {
+      const pose = view.poses[i];
+      const offset = view.scene.offsets[i];
+      for (let p = 0; p < dance.pointCount; p++) {
+        const parent = dance.parents[p];
+        if (parent < 0) continue;
+        const a = project(pose[3 * p] + offset[0], view.scene.floor, pose[3 * p + 2] + offset[2]);
+        const b = project(pose[3 * parent] + offset[0], view.scene.floor, pose[3 * parent + 2] + offset[2]);
+        if (a[2] <= 0 || b[2] <= 0) continue;
+        ctx.moveTo(a[0], a[1]);
+        ctx.lineTo(b[0], b[1]);
+      }
+    });
     ctx.stroke();
   }
 
@@ -121,6 +149,7 @@ const Viewer = (() => {
       return { s, pose, screen, segments };
     });
 
+    drawShadows(ctx, project, view);
     // Far things first (the painter's algorithm); labels last, on top.
     items.sort((a, b) => b.depth - a.depth);
     const boneWidth = 0.018 * view.scene.height * focal;
@@ -309,7 +338,7 @@ const Viewer = (() => {
       table.appendChild(row);
     }
     const worst = fb.worst_passages.map((p) => `${p.start_s.toFixed(1)}–${p.end_s.toFixed(1)} s (${p.mean_abs_offset_ms.toFixed(0)} ms)`);
-    const limbs = fb.limbs.map((l) => `${l.label} ${l.ratio === null ? 'n/a' : `x${l.ratio.toFixed(2)}`}`);
+    const limbs = fb.limbs.map((l) => `${l.label} ${Timeline.ratioLabel(l.ratio)}`);
     summary.append(table, el('p', `worst passages: ${worst.length ? worst.join(', ') : 'none'}`),
       el('p', `amplitude, enhanced / input: ${limbs.length ? limbs.join(', ') : 'n/a'}`));
   }
@@ -320,12 +349,21 @@ const Viewer = (() => {
     return node;
   }
 
+  // performance.mark()s of the opening steps, for bench/view_open_time.mjs.
+  const mark = (name) => performance.mark(`dancepro:${name}`);
+
   async function start() {
+    mark('start');
     const data = readData();
+    mark('data-parsed');
     document.title = `dancepro view: ${data.dances.map((d) => d.name).join(' | ')}`;
-    const dances = await Promise.all(data.dances.map(MotionData.decodeDance));
+    // The song first, before anything waits: a media element that starts loading while the page
+    // loads holds the page's load event until it knows the song's length.
     const audio = $('song');
     if (data.song) audio.src = data.song.src;
+    mark('song-set');
+    const dances = await Promise.all(data.dances.map(MotionData.decodeDance));
+    mark('dances-decoded');
     const view = {
       data, dances, audio: data.song ? audio : null,
       stage: $('stage'), timeline: $('timeline'),
@@ -334,11 +372,12 @@ const Viewer = (() => {
       clock: PlaybackClock.create(data.duration_s, () => performance.now(), data.song ? audio : null),
       frameRequested: false, scrubbing: false, firstFrameMs: null, lastDrawn: null,
     };
-    resetCamera(view);
     sizeStage(view);
+    resetCamera(view);
     describe(view);
     bindControls(view);
     drawNow(view);
+    mark('first-frame');
     return view;
   }
 

@@ -29,6 +29,10 @@ struct EncodedDance {
   std::vector<int> limbs;  // per point (limbs.hpp), or empty where no skeleton map applies
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   double scale = 1;
+  // The box around every position of the dance, so that the page can lay the dances out
+  // without a pass over all their frames.
+  Eigen::Vector3d box_min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d box_max = Eigen::Vector3d::Zero();
   std::string positions_base64;  // base64(gzip(pack_steps(quantised)))
 
   double duration_s() const { return frames * frame_time; }

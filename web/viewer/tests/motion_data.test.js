@@ -89,9 +89,8 @@ test('poseAt interpolates linearly between the two nearest frames', () => {
   for (let c = 0; c < 3; c++) assert.ok(Math.abs(out[c] - expected[c]) < 1e-12);
 });
 
-test('bounds and sideBySide put boxes in a row centred on x = 0', () => {
-  const box = MotionData.bounds(Float32Array.from([0, 0, 0, 2, 5, 4]));
-  assert.deepEqual(box, { min: [0, 0, 0], max: [2, 5, 4] });
+test('sideBySide puts boxes in a row centred on x = 0', () => {
+  const box = { min: [0, 0, 0], max: [2, 5, 4] };
   const offsets = MotionData.sideBySide([box, box], 1);
   // Widths 2 + gap 1 + 2 = 5: the first box spans [-2.5, -0.5], the second [0.5, 2.5].
   assert.deepEqual(offsets, [[-2.5, 0, -2], [0.5, 0, -2]]);

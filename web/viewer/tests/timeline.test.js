@@ -34,15 +34,23 @@ test('late offsets go below the centre line, early above, clamped at the range',
   assert.equal(far.y, Timeline.offsetToY(Timeline.OFFSET_RANGE_MS, row).y);
 });
 
-test('ratio bars: up for more, down for less, x2 as long as x0.5', () => {
+test('ratio bars: up for more, down for less, x1.2 as long as x(1/1.2)', () => {
   const row = { y: 0, height: 26 };
-  const more = Timeline.ratioBar(2, row);
-  const less = Timeline.ratioBar(0.5, row);
+  const more = Timeline.ratioBar(1.2, row);
+  const less = Timeline.ratioBar(1 / 1.2, row);
   assert.equal(more.y + more.height, 13);
   assert.equal(less.y, 13);
   assert.ok(Math.abs(more.height - less.height) < 1e-12);
   assert.equal(Timeline.ratioBar(1, row).height, 0);
+  assert.equal(Timeline.ratioBar(Timeline.FULL_RATIO, row).height, 11);
   assert.equal(Timeline.ratioBar(1000, row).height, 11);
+});
+
+test('ratio labels read as percentages', () => {
+  assert.equal(Timeline.ratioLabel(1.21), '+21 %');
+  assert.equal(Timeline.ratioLabel(0.97), '-3 %');
+  assert.equal(Timeline.ratioLabel(1), '0 %');
+  assert.equal(Timeline.ratioLabel(null), 'n/a');
 });
 
 test('tick steps leave room between labels', () => {

@@ -41,9 +41,19 @@ for variant in "auto" "original" "opus" "compare"; do
   esac
   "$build/bin/view" "${args[@]}"
 done
+# The floor: a page that draws one canvas frame as soon as its script runs, so that what the
+# browser itself costs on this machine (a fresh process, its first navigation) is known.
+cat >"$work/baseline.html" <<'EOF'
+<!doctype html><html><head><meta charset="utf-8"><title>baseline</title></head><body>
+<canvas id="c" width="800" height="400"></canvas>
+<script>
+document.getElementById('c').getContext('2d').fillRect(10, 10, 100, 100);
+window.danceproView = { ready: Promise.resolve({ firstFrameMs: performance.now() }) };
+</script></body></html>
+EOF
 if command -v chromium >/dev/null && command -v node >/dev/null; then
-  echo "open time of auto.html ($runs runs):"
-  node bench/view_open_time.mjs "$work/auto.html" "$runs"
-  echo "open time of compare.html ($runs runs):"
-  node bench/view_open_time.mjs "$work/compare.html" "$runs"
+  for page in baseline auto opus compare; do
+    echo "open time of $page.html ($runs runs):"
+    node bench/view_open_time.mjs "$work/$page.html" "$runs" | tail -2
+  done
 fi

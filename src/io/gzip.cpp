@@ -16,6 +16,23 @@ constexpr int kGzipWindowBits = 15 + 16;
 // zlib counts in uInt; feed it in pieces well below that.
 constexpr std::size_t kChunk = std::size_t{1} << 20;
 
+// Keeps a z_stream fed: the next piece of the input when zlib has used what it had, and more
+// room at the end of the output when it has filled what it had.
+void refill(z_stream& z, std::span<const std::uint8_t> input, std::size_t& in_pos, std::vector<std::uint8_t>& out) {
+  if (z.avail_in == 0 && in_pos < input.size()) {
+    const std::size_t n = std::min(input.size() - in_pos, kChunk);
+    z.next_in = const_cast<Bytef*>(input.data() + in_pos);  // zlib's API is not const-correct
+    z.avail_in = static_cast<uInt>(n);
+    in_pos += n;
+  }
+  if (z.avail_out == 0) {
+    const std::size_t used = static_cast<std::size_t>(z.next_out - out.data());
+    if (used == out.size()) out.resize(out.size() * 2);
+    z.next_out = out.data() + used;
+    z.avail_out = static_cast<uInt>(std::min(out.size() - used, kChunk));
+  }
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> gzip_compress(std::span<const std::uint8_t> bytes, int level) {
@@ -29,18 +46,7 @@ std::vector<std::uint8_t> gzip_compress(std::span<const std::uint8_t> bytes, int
   z.next_out = out.data();
   z.avail_out = static_cast<uInt>(std::min(out.size(), kChunk));
   while (status != Z_STREAM_END) {
-    if (z.avail_in == 0 && in_pos < bytes.size()) {
-      const std::size_t n = std::min(bytes.size() - in_pos, kChunk);
-      z.next_in = const_cast<Bytef*>(bytes.data() + in_pos);  // zlib's API is not const-correct
-      z.avail_in = static_cast<uInt>(n);
-      in_pos += n;
-    }
-    if (z.avail_out == 0) {
-      const std::size_t used = static_cast<std::size_t>(z.next_out - out.data());
-      if (used == out.size()) out.resize(out.size() * 2);
-      z.next_out = out.data() + used;
-      z.avail_out = static_cast<uInt>(std::min(out.size() - used, kChunk));
-    }
+    refill(z, bytes, in_pos, out);
     status = deflate(&z, in_pos == bytes.size() && z.avail_in == 0 ? Z_FINISH : Z_NO_FLUSH);
     if (status != Z_OK && status != Z_STREAM_END && status != Z_BUF_ERROR) {
       deflateEnd(&z);
@@ -61,23 +67,14 @@ std::vector<std::uint8_t> gzip_decompress(std::span<const std::uint8_t> bytes) {
   z.next_out = out.data();
   z.avail_out = static_cast<uInt>(std::min(out.size(), kChunk));
   while (status != Z_STREAM_END) {
-    if (z.avail_in == 0) {
-      if (in_pos == bytes.size()) {
-        inflateEnd(&z);
-        throw Error("gzip: the stream is truncated");
-      }
-      const std::size_t n = std::min(bytes.size() - in_pos, kChunk);
-      z.next_in = const_cast<Bytef*>(bytes.data() + in_pos);
-      z.avail_in = static_cast<uInt>(n);
-      in_pos += n;
-    }
-    if (z.avail_out == 0) {
-      const std::size_t used = static_cast<std::size_t>(z.next_out - out.data());
-      if (used == out.size()) out.resize(out.size() * 2);
-      z.next_out = out.data() + used;
-      z.avail_out = static_cast<uInt>(std::min(out.size() - used, kChunk));
-    }
+    refill(z, bytes, in_pos, out);
     status = inflate(&z, Z_NO_FLUSH);
+    // With room in the output, no progress means zlib wants input that is not there. (Input
+    // all taken is not yet the end: the last match may still be copying into the output.)
+    if (status == Z_BUF_ERROR && z.avail_in == 0 && in_pos == bytes.size()) {
+      inflateEnd(&z);
+      throw Error("gzip: the stream is truncated");
+    }
     if (status != Z_OK && status != Z_STREAM_END && status != Z_BUF_ERROR) {
       const std::string why = z.msg ? z.msg : "corrupt data";
       inflateEnd(&z);

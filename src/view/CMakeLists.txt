@@ -14,7 +14,8 @@ target_sources(dancepro PRIVATE
 include(${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake)
 set(DANCEPRO_VIEWER_FILES
   viewer.html viewer.css
-  page_errors.js motion_data.js orbit_camera.js playback_clock.js timeline.js viewer.js test_hook.js
+  page_errors.js motion_data.js orbit_camera.js stage_renderer.js playback_clock.js timeline.js viewer.js
+  test_hook.js
   CACHE INTERNAL "the files of web/viewer/ that the page embeds (tests/view lints the same list)")
 set(_generated ${CMAKE_CURRENT_BINARY_DIR}/viewer_asset_data.cpp)
 dancepro_embed_files(OUTPUT ${_generated} HEADER dancepro/view/viewer_assets.hpp

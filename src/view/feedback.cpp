@@ -219,13 +219,10 @@ std::string format_feedback(const Feedback& feedback) {
   root["fps"] = feedback.fps;
   root["duration_s"] = feedback.duration_s;
   root["beats"] = ordered::array();
-  for (const FeedbackBeat& beat : feedback.beats) {
-    ordered b;
-    b["time_s"] = beat.time_s;
-    b["offset_ms_before"] = optional_json(beat.offset_ms_before);
-    b["offset_ms_after"] = optional_json(beat.offset_ms_after);
-    root["beats"].push_back(b);
-  }
+  for (const FeedbackBeat& b : feedback.beats)
+    root["beats"].push_back({{"time_s", b.time_s},
+                             {"offset_ms_before", optional_json(b.offset_ms_before)},
+                             {"offset_ms_after", optional_json(b.offset_ms_after)}});
   root["summary"]["before"] = summary_json(feedback.before);
   root["summary"]["after"] = summary_json(feedback.after);
   root["worst_passages"] = ordered::array();
@@ -233,19 +230,11 @@ std::string format_feedback(const Feedback& feedback) {
     root["worst_passages"].push_back({{"start_s", p.start_s}, {"end_s", p.end_s}, {"mean_abs_offset_ms", p.mean_abs_offset_ms}});
   root["limbs"] = ordered::array();
   for (const LimbAmplitude& limb : feedback.limbs) {
-    ordered l;
-    l["limb"] = limb.limb;
-    l["label"] = limb.label;
-    l["ratio"] = optional_json(limb.ratio);
-    l["intervals"] = ordered::array();
-    for (const LimbInterval& i : limb.intervals) {
-      ordered interval;
-      interval["start_s"] = i.start_s;
-      interval["end_s"] = i.end_s;
-      interval["ratio"] = optional_json(i.ratio);
-      l["intervals"].push_back(interval);
-    }
-    root["limbs"].push_back(l);
+    ordered intervals = ordered::array();
+    for (const LimbInterval& i : limb.intervals)
+      intervals.push_back({{"start_s", i.start_s}, {"end_s", i.end_s}, {"ratio", optional_json(i.ratio)}});
+    root["limbs"].push_back(
+        {{"limb", limb.limb}, {"label", limb.label}, {"ratio", optional_json(limb.ratio)}, {"intervals", intervals}});
   }
   return root.dump();
 }

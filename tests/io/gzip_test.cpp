@@ -25,6 +25,15 @@ TEST(Gzip, RoundTripsDataLargerThanOneChunk) {
   EXPECT_EQ(gzip_decompress(packed), bytes);
 }
 
+TEST(Gzip, RoundTripsARunThatInflatesFarPastOneOutputChunk) {
+  // 9 MB of zeros squeeze into a few kB: the input is used up long before the output is written,
+  // so the end of the input is not yet the end of the stream.
+  const std::vector<std::uint8_t> zeros(9'000'000, 0);
+  const std::vector<std::uint8_t> packed = gzip_compress(zeros);
+  EXPECT_LT(packed.size(), 20'000u);
+  EXPECT_EQ(gzip_decompress(packed), zeros);
+}
+
 TEST(Gzip, RoundTripsNothing) {
   EXPECT_TRUE(gzip_decompress(gzip_compress({})).empty());
 }

@@ -32,11 +32,10 @@ python3 bench/view_long_song.py "$work/song80.mp3" 80 "$shared/music/mBR0.mp3" "
 
 echo "inputs: $(grep -c . "$work/motion.txt") frames available, dance80.bvh $(stat -c %s "$work/dance80.bvh") bytes," \
      "song80.mp3 $(stat -c %s "$work/song80.mp3") bytes"
-for variant in "auto" "original" "opus" "compare"; do
+for variant in "auto" "original" "compare"; do
   args=(--dance "$work/dance80.bvh" --music "$work/song80.mp3" --out "$work/$variant.html")
   case $variant in
     original) args+=(--song-format original) ;;
-    opus) args+=(--song-format opus) ;;
     compare) args+=(--compare "$work/dance80.bvh") ;;
   esac
   "$build/bin/view" "${args[@]}"
@@ -52,7 +51,7 @@ window.danceproView = { ready: Promise.resolve({ firstFrameMs: performance.now()
 </script></body></html>
 EOF
 if command -v chromium >/dev/null && command -v node >/dev/null; then
-  for page in baseline auto opus compare; do
+  for page in baseline auto original compare; do
     echo "open time of $page.html ($runs runs):"
     node bench/view_open_time.mjs "$work/$page.html" "$runs" | tail -2
   done

@@ -151,8 +151,8 @@ int main(int argc, char** argv) {
   std::string song_format = "auto";
   app.add_option("--song-format", song_format,
                  "how the song is embedded: original (the file as it is), opus (re-encoded as Ogg/Opus, "
-                 "mono, cut to the page's length), or auto (the original when browsers play it and the "
-                 "page stays within 5 MB, else opus)")
+                 "mono, cut to the page's length), or auto (the original when browsers play it, the "
+                 "page stays within 5 MB and it is at most twice the size of its re-encoding, else opus)")
       ->check(CLI::IsMember({"auto", "original", "opus"}))
       ->capture_default_str();
   app.add_option("--song-kbps", r.song_kbps, "target bitrate of a re-encoded song, kb/s (Opus, mono)")

@@ -29,8 +29,10 @@ std::vector<std::uint8_t> read_bytes(const std::filesystem::path& path) {
 
 std::size_t base64_size(std::size_t bytes) { return (bytes + 2) / 3 * 4; }
 
-// The tail past the page's end that a re-encoded song keeps (see the header).
+// The tail past the page's end that a re-encoded song keeps, and how much larger than its
+// re-encoding an original may be and still count as compact (see the header).
 constexpr double kSongTailSeconds = 1.0;
+constexpr double kCompactFactor = 2.0;
 
 }  // namespace
 
@@ -57,18 +59,22 @@ PageSong embed_song(const std::filesystem::path& path, const audio::Audio& decod
   if (format == SongFormat::Original && mime.empty())
     throw Error(path.string(), "browsers do not play " + path.extension().string() +
                                    " files; embed it re-encoded (--song-format opus)");
+  // The part of the song the page plays, and what it would weigh re-encoded.
+  const double played_s = std::min(play_s + kSongTailSeconds, decoded.duration_seconds());
+  const double reencoded_bytes = opus_bitrate / 8.0 * played_s;
   if (format != SongFormat::Opus && !mime.empty()) {
     song.mime = mime;
     song.bytes = read_bytes(path);
     song.duration_s = decoded.duration_seconds();
     song.encoding = "original " + lower(path.extension().string()).substr(1);
-    if (format == SongFormat::Original || song.data_url_size() <= room_bytes) return song;
+    const bool compact = static_cast<double>(song.bytes.size()) <= kCompactFactor * reencoded_bytes;
+    if (format == SongFormat::Original || (song.data_url_size() <= room_bytes && compact)) return song;
   }
 
   // Re-encode the part the page plays.
   audio::Audio part;
   part.sample_rate = decoded.sample_rate;
-  const auto keep = static_cast<std::size_t>(std::ceil((play_s + kSongTailSeconds) * decoded.sample_rate));
+  const auto keep = static_cast<std::size_t>(std::ceil(played_s * decoded.sample_rate));
   part.samples.assign(decoded.samples.begin(),
                       decoded.samples.begin() + static_cast<std::ptrdiff_t>(std::min(keep, decoded.samples.size())));
   try {

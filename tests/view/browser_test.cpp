@@ -203,8 +203,9 @@ TEST(ViewerInBrowser, ShowsEachDanceAtItsOwnRateOnOneClock) {
 TEST(ViewerInBrowser, HoldsTheOriginalSongInTheAudioElement) {
   VIEW_REQUIRE_BROWSER();
   const fs::path dir = dancepro::test::output_dir("browser-song");
-  const test::ToolRun run = test::run_view({"--dance", test::val_dance().string(), "--music",
-                                            test::val_song().string(), "--out", (dir / "page.html").string()});
+  const test::ToolRun run =
+      test::run_view({"--dance", test::val_dance().string(), "--music", test::val_song().string(), "--song-format",
+                      "original", "--out", (dir / "page.html").string()});
   ASSERT_EQ(run.code, 0) << run.output;
   const nlohmann::json data = test::page_data(test::read_text(dir / "page.html"));
   const nlohmann::json r = open_in_browser(dir / "page.html", {1.0});

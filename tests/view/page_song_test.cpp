@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+
+#include "dancepro/audio/encode.hpp"
+#include "support/test_paths.hpp"
 
 #include "dancepro/io/error.hpp"
 #include "view_fixtures.hpp"
@@ -25,21 +29,53 @@ TEST(PageSong, KnowsWhichFormatsBrowsersPlay) {
   EXPECT_EQ(browser_mime_type("a.aiff"), "");
 }
 
-TEST(PageSong, AutoEmbedsTheOriginalWhenThePageHasRoom) {
+// The sample song, re-encoded as a compact Ogg/Opus file (32 kb/s, half the default target).
+std::filesystem::path compact_song(const audio::Audio& decoded) {
+  const auto path = dancepro::test::output_dir("compact") / "song.opus";
+  const std::vector<std::uint8_t> bytes = audio::encode_ogg_opus(decoded, 32'000);
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  return path;
+}
+
+TEST(PageSong, AutoEmbedsACompactOriginalWhenThePageHasRoom) {
   VIEW_REQUIRE_DECODER();
+  audio::Audio decoded = audio::decode_audio(test::sample_song());
+  decoded.samples.resize(static_cast<std::size_t>(8 * decoded.sample_rate));
+  const std::filesystem::path compact = compact_song(decoded);
+  const PageSong song = embed_song(compact, audio::decode_audio(compact), SongFormat::Auto, 64'000, 7.1, 10'000'000);
+  EXPECT_EQ(song.mime, "audio/ogg");
+  EXPECT_EQ(song.bytes.size(), std::filesystem::file_size(compact));
+  EXPECT_EQ(song.name, "song.opus");
+  EXPECT_EQ(song.encoding, "original opus");
+  EXPECT_EQ(song.data_url().size(), song.data_url_size());
+  EXPECT_EQ(song.data_url().rfind("data:audio/ogg;base64,", 0), 0u);
+}
+
+TEST(PageSong, AutoReencodesAHeavyOriginalThatWouldFit) {
+  VIEW_REQUIRE_DECODER();
+  // The AIST++ song is 320 kb/s: five times the 64 kb/s it would be re-encoded at.
   const audio::Audio decoded = audio::decode_audio(test::sample_song());
   const PageSong song = embed_song(test::sample_song(), decoded, SongFormat::Auto, 64'000, 7.1, 10'000'000);
+  EXPECT_EQ(song.mime, "audio/ogg;codecs=opus");
+}
+
+TEST(PageSong, OriginalEmbedsTheFileAsItIs) {
+  VIEW_REQUIRE_DECODER();
+  const audio::Audio decoded = audio::decode_audio(test::sample_song());
+  const PageSong song = embed_song(test::sample_song(), decoded, SongFormat::Original, 64'000, 7.1, 0);
   EXPECT_EQ(song.mime, "audio/mpeg");
   EXPECT_EQ(song.bytes.size(), std::filesystem::file_size(test::sample_song()));
   EXPECT_EQ(song.name, "mHO5.mp3");
+  EXPECT_EQ(song.encoding, "original mp3");
   EXPECT_EQ(song.duration_s, decoded.duration_seconds());
-  EXPECT_EQ(song.data_url().size(), song.data_url_size());
   EXPECT_EQ(song.data_url().rfind("data:audio/mpeg;base64,", 0), 0u);
 }
 
 TEST(PageSong, AutoReencodesThePlayedPartWhenTheOriginalWouldBreakTheBudget) {
   VIEW_REQUIRE_DECODER();
   const audio::Audio decoded = audio::decode_audio(test::sample_song());
+  // A room smaller than the original: re-encoding is the only way (even at a bitrate that would
+  // make the original count as compact).
   const std::size_t original = std::filesystem::file_size(test::sample_song());
   const PageSong song = embed_song(test::sample_song(), decoded, SongFormat::Auto, 64'000, 7.1, original);
   EXPECT_EQ(song.mime, "audio/ogg;codecs=opus");

@@ -19,10 +19,12 @@ TEST(ViewTool, WritesAPageOfTheSampleDanceWithItsSong) {
   const test::ToolRun run = test::run_view({"--dance", test::sample_dance().string(), "--music",
                                             test::sample_song().string(), "--out", out.string()});
   ASSERT_EQ(run.code, 0) << run.output;
-  EXPECT_NE(run.output.find("page.html: 1 dance, 7.10 s, song mHO5.mp3 (original mp3), "), std::string::npos)
+  // The 320 kb/s MP3 goes in re-encoded (page_song.hpp), cut to the page and a second.
+  EXPECT_NE(run.output.find("page.html: 1 dance, 7.10 s, song mHO5.mp3 (Ogg/Opus, 64 kb/s, mono, first 8.1 s), "),
+            std::string::npos)
       << run.output;
   const nlohmann::json data = test::page_data(test::read_text(out));
-  EXPECT_EQ(data["song"]["mime"], "audio/mpeg");
+  EXPECT_EQ(data["song"]["mime"], "audio/ogg;codecs=opus");
   EXPECT_FALSE(data["beats"].empty());
   for (const auto& beat : data["beats"]) EXPECT_LE(beat.get<double>(), data["duration_s"].get<double>());
   // --skeleton auto finds the AIST++ map and colours the limbs.

@@ -15,10 +15,15 @@ const MotionData = (() => {
     return bytes;
   }
 
-  // gzip bytes -> bytes, through the browser's own inflater.
+  // gzip bytes -> bytes, through the browser's own inflater. The bytes go in with one write (a
+  // Blob's stream would take them through the browser process in small chunks, several times
+  // slower when a page opens), and Response collects what comes out.
   async function gunzip(bytes) {
-    const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('gzip'));
-    return new Uint8Array(await new Response(stream).arrayBuffer());
+    const inflater = new DecompressionStream('gzip');
+    const writer = inflater.writable.getWriter();
+    writer.write(bytes).catch(() => {}); // a corrupt stream rejects the read below as well
+    writer.close().catch(() => {});
+    return new Uint8Array(await new Response(inflater.readable).arrayBuffer());
   }
 
   // Packed differences -> positions (Float32Array, frames x points x 3). Each coordinate's track

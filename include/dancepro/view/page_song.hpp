@@ -1,11 +1,14 @@
 // The song a `view` page embeds, as a data: URL the page's audio element plays.
 //
-// A page should stay small enough to mail (≤ 5 MB for an 80-second dance, issue 17), and the
-// AIST++ songs are 320 kb/s MP3 (3.2 MB for 80 s, 4.3 MB once base64-encoded). So, unless told
-// otherwise, the original file goes in only when the browser plays its format and the page still
-// fits its budget with it; else the song is re-encoded as Ogg/Opus (encode.hpp), mono, at a
-// target of 64 kb/s — Opus's own recommendation for full-band mono music — which is 0.85 MB of
-// base64 for 80 s. The re-encoded song is cut to the page's length plus one second (the page
+// A page should stay small enough to mail (≤ 5 MB for an 80-second dance, issue 17) and open in
+// under a second, and its size is most of its opening time (bench/RESULTS.md: an 80-second page
+// of 4.9 MB opened in 1.4 s where the same page of 1.5 MB took 0.8 s). The AIST++ songs are
+// 320 kb/s MP3 (3.2 MB for 80 s, 4.3 MB once base64-encoded). So, unless told otherwise, the
+// original file goes in only when the browser plays its format, the page stays within its budget
+// with it, and it is compact already — at most twice what the re-encoded song would weigh, so
+// that re-encoding would gain little. Else the song is re-encoded as Ogg/Opus (encode.hpp), mono,
+// at a target of 64 kb/s — Opus's own recommendation for full-band mono music — which is 0.85 MB
+// of base64 for 80 s. The re-encoded song is cut to the page's length plus one second (the page
 // never plays past its longest dance; the second keeps the end clear of the encoder's padding).
 #pragma once
 
@@ -20,7 +23,7 @@
 namespace dancepro::view {
 
 enum class SongFormat {
-  Auto,      // the original if it plays in browsers and fits the budget, else Opus
+  Auto,      // the original if browsers play it, it fits the budget and it is compact, else Opus
   Original,  // the file as it is (an error for a format browsers do not play)
   Opus,      // always re-encoded
 };

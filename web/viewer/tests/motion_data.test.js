@@ -35,6 +35,12 @@ test('gunzip inflates a zlib gzip stream', async () => {
   assert.equal(Buffer.from(out).toString(), text);
 });
 
+test('gunzip rejects a corrupt stream', async () => {
+  const packed = zlib.gzipSync(Buffer.from('dancepro '.repeat(100)));
+  packed[packed.length - 6] ^= 0xff; // break the CRC32
+  await assert.rejects(MotionData.gunzip(packed));
+});
+
 test('dequantise undoes differences that wrap around 2^16', () => {
   // Steps that jump from one end of the int16 range to the other: the difference wraps.
   const steps = [32767, -32767, 0, -32767, 32767, 5];

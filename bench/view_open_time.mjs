@@ -6,8 +6,9 @@
 //
 //   node bench/view_open_time.mjs PAGE.html [RUNS=10] [CHROMIUM=chromium]
 //
-// Prints every run, then min / median / max of the first frame and of the wall time from the
-// navigation command to the answer (the same interval seen from outside the page).
+// Prints every run (with the page's performance marks: response end, DOM interactive, and the
+// viewer's own steps), then min / median / max of the first frame, and of the wall time from the
+// navigation command until the page is ready (its dances unpacked and its controls live).
 import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -108,7 +109,7 @@ for (let i = 0; i < runs; i++) {
   wall.push(r.wallMs);
   const steps = Object.entries(r.steps).map(([k, v]) => `${k} ${v.toFixed(0)}`).join(', ');
   console.log(`run ${i + 1}: first frame ${r.firstFrameMs.toFixed(1)} ms after navigation start, ` +
-              `${r.wallMs.toFixed(1)} ms wall (${steps})`);
+              `ready ${r.wallMs.toFixed(1)} ms wall (${steps})`);
 }
 console.log(`first frame (min / median / max): ${summary(first)}`);
-console.log(`wall, navigate to answer (min / median / max): ${summary(wall)}`);
+console.log(`ready, wall from the navigate command (min / median / max): ${summary(wall)}`);

@@ -64,6 +64,7 @@ json dance_json(const EncodedDance& d) {
           {"box", {{"min", {d.box_min.x(), d.box_min.y(), d.box_min.z()}}, {"max", {d.box_max.x(), d.box_max.y(), d.box_max.z()}}}},
           {"scale", d.scale},
           {"encoding", "gzip-int16-delta-planes"},
+          {"first_frame", d.first_frame},
           {"positions", d.positions_base64}};
 }
 
@@ -89,6 +90,8 @@ EncodedDance encode_dance(const std::string& name, const DancePoints& points, st
     dance.box_max = dance.box_max.cwiseMax(p);
   }
   dance.positions_base64 = io::base64_encode(io::gzip_compress(pack_steps(quantised)));
+  for (std::size_t i = 0; i < static_cast<std::size_t>(points.point_count()) * 3; ++i)
+    dance.first_frame.push_back(quantised.origin[static_cast<int>(i % 3)] + quantised.scale * quantised.steps[i]);
   return dance;
 }
 

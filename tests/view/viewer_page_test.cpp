@@ -53,6 +53,10 @@ TEST(ViewerPage, TheDataBlockCarriesTheDanceWithinHalfAStep) {
                        4 * std::numeric_limits<double>::epsilon() * test::largest_coordinate(points.positions);
   for (std::size_t i = 0; i < back.size(); ++i)
     ASSERT_LE((back[i] - points.positions[i]).cwiseAbs().maxCoeff(), bound) << i;
+  // The first frame in plain numbers is the unpacked frame 0 itself (the same float64 formula).
+  ASSERT_EQ(dance["first_frame"].size(), 32u * 3u);
+  for (int p = 0; p < 32; ++p)
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(dance["first_frame"][3 * p + c].get<double>(), back[p][c]);
 }
 
 TEST(ViewerPage, ANameCannotEndTheScriptElement) {

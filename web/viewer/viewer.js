@@ -235,29 +235,32 @@ const Viewer = (() => {
     const audio = $('song');
     if (data.song) audio.src = data.song.src;
     mark('song-set');
-    const dances = await Promise.all(data.dances.map(MotionData.decodeDance));
-    mark('dances-decoded');
+    // The first frame from the data block's plain numbers, at once; then the whole dances.
+    const firstFrames = data.dances.map(MotionData.firstFrameDance);
     const view = {
-      data, dances, audio: data.song ? audio : null,
+      data, dances: firstFrames, audio: data.song ? audio : null,
       stage: $('stage'), timeline: $('timeline'),
-      poses: dances.map((d) => new Float64Array(d.pointCount * 3)),
-      scene: buildScene(dances), camera: null,
+      poses: firstFrames.map((d) => new Float64Array(d.pointCount * 3)),
+      scene: buildScene(firstFrames), camera: null,
       clock: PlaybackClock.create(data.duration_s, () => performance.now(), data.song ? audio : null),
       frameRequested: false, scrubbing: false, firstFrameMs: null, lastDrawn: null,
     };
     sizeStage(view);
     resetCamera(view);
     describe(view);
-    bindControls(view);
     drawNow(view);
     mark('first-frame');
+    view.dances = await Promise.all(data.dances.map(MotionData.decodeDance));
+    mark('dances-decoded');
+    bindControls(view);
+    drawNow(view);
     return view;
   }
 
   return { start, drawNow, LIMB_COLOURS };
 })();
 
-// The handle the test hook and the bench use: `ready` resolves to the view once the first frame
-// is drawn.
+// The handle the test hook and the bench use: `ready` resolves to the view once the dances are
+// unpacked and the controls work; view.firstFrameMs says when the first frame was drawn.
 window.danceproView = { ready: Viewer.start() };
 window.danceproView.ready.catch((e) => PageErrors.add(e && e.stack ? e.stack : e));

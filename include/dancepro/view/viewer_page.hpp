@@ -34,6 +34,9 @@ struct EncodedDance {
   Eigen::Vector3d box_min = Eigen::Vector3d::Zero();
   Eigen::Vector3d box_max = Eigen::Vector3d::Zero();
   std::string positions_base64;  // base64(gzip(pack_steps(quantised)))
+  // Frame 0 dequantised (origin + scale · q, points × 3) as plain numbers: the page draws it
+  // before it has unpacked the positions, so a figure is on the screen at once.
+  std::vector<double> first_frame;
 
   double duration_s() const { return frames * frame_time; }
 };

@@ -29,6 +29,15 @@ test('base64ToBytes reads what Buffer writes', () => {
   assert.deepEqual(MotionData.base64ToBytes(Buffer.from(bytes).toString('base64')), bytes);
 });
 
+test('base64ToBytes reads the same without Uint8Array.fromBase64', (t) => {
+  // Node 20 has no fromBase64; where it has, hide it to check the fallback.
+  const native = Uint8Array.fromBase64;
+  delete Uint8Array.fromBase64;
+  t.after(() => { if (native) Uint8Array.fromBase64 = native; });
+  const bytes = Uint8Array.from({ length: 300 }, (_, i) => (i * 7) % 256);
+  assert.deepEqual(MotionData.base64ToBytes(Buffer.from(bytes).toString('base64')), bytes);
+});
+
 test('gunzip inflates a zlib gzip stream', async () => {
   const text = 'dancepro '.repeat(100);
   const out = await MotionData.gunzip(zlib.gzipSync(Buffer.from(text)));
@@ -67,6 +76,24 @@ test('decodeDance goes from the data block entry to positions', async () => {
 
 test('decodeDance refuses an unknown encoding', async () => {
   await assert.rejects(MotionData.decodeDance({ name: 'a', encoding: 'raw' }), /unknown positions encoding/);
+});
+
+test('firstFrameDance holds the first frame as the unpacked dance does', async () => {
+  const steps = [1, 2, 3, 4, 5, 6, -1, -2, -3, -4, -5, -6];
+  const origin = [0.1, 0.2, 0.3];
+  const scale = 1 / 3;
+  const entry = {
+    name: 'a.bvh', frames: 2, frame_time: 1 / 60, points: ['Hips', 'Spine'], origin, scale,
+    encoding: 'gzip-int16-delta-planes', positions: zlib.gzipSync(pack(steps, 2)).toString('base64'),
+    first_frame: steps.slice(0, 6).map((q, k) => origin[k % 3] + scale * q),
+  };
+  const first = MotionData.firstFrameDance(entry);
+  const whole = await MotionData.decodeDance(entry);
+  assert.equal(first.frames, 1);
+  assert.deepEqual(Array.from(first.positions), Array.from(whole.positions.slice(0, 6)));
+  const pose = new Float64Array(6);
+  MotionData.poseAt(first, 5.0, pose); // any time: its only frame
+  assert.deepEqual(Array.from(pose), Array.from(whole.positions.slice(0, 6)));
 });
 
 test('frameAtTime shows frame k at k frame times and holds the ends', () => {

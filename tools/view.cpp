@@ -3,7 +3,8 @@
 // with --feedback, the per-beat timing offsets and the per-limb amplitude bars.
 //
 //   view --dance a.bvh [--compare b.bvh ...] [--music a.mp3|a.wav] [--feedback F.json]
-//        [--skeleton auto|PRESET|MAP.yaml] [--song-format auto|original|opus] [--song-kbps 64]
+//        [--skeleton auto|PRESET|MAP.yaml] [--up auto|x|y|z|-x|-y|-z]
+//        [--song-format auto|original|opus] [--song-kbps 64]
 //        --out page.html
 //
 // The page needs no network when opened: its scripts, style, the dances and the song are inside
@@ -12,7 +13,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,9 +24,8 @@
 #include "dancepro/io/tool.hpp"
 #include "dancepro/motion/bvh.hpp"
 #include "dancepro/motion/joint_map.hpp"
-#include "dancepro/motion/skeleton.hpp"
+#include "dancepro/view/dance_frame.hpp"
 #include "dancepro/view/feedback.hpp"
-#include "dancepro/view/limbs.hpp"
 #include "dancepro/view/page_song.hpp"
 #include "dancepro/view/viewer_page.hpp"
 
@@ -44,31 +43,19 @@ struct Request {
   std::string music;
   std::string feedback;
   std::string skeleton = "auto";
+  std::string up = "auto";
   view::SongFormat song_format = view::SongFormat::Auto;
   int song_kbps = view::kDefaultSongBitrate / 1000;
   std::string out;
 };
 
-// The limb of each point under --skeleton: `auto` colours the limbs of a skeleton that a preset
-// matches and leaves any other skeleton one colour (every skeleton can be shown); a named map
-// must match.
-std::vector<int> limbs_for(const motion::BvhFile& bvh, const view::DancePoints& points, const std::string& path,
-                           const std::string& skeleton_arg) {
-  const motion::Skeleton skeleton = motion::skeleton_from_bvh(bvh);
-  std::optional<motion::JointMap> map;
-  if (skeleton_arg == "auto")
-    map = motion::detect_joint_map(skeleton);
-  else
-    map = motion::load_joint_map(skeleton_arg);
-  if (!map) return {};
-  return view::point_limbs(points, motion::resolve_canonical_joints(*map, skeleton, path));
-}
-
-view::EncodedDance load_dance(const std::string& path, const std::string& skeleton_arg) {
+// A dance's points, turned y-up, with their limbs (view/dance_frame.hpp).
+view::EncodedDance load_dance(const std::string& path, const Request& r) {
   const motion::BvhFile bvh = motion::read_bvh(path);
-  const view::DancePoints points = view::dance_points(bvh, path);
-  return view::encode_dance(std::filesystem::path(path).filename().string(), points,
-                            limbs_for(bvh, points, path, skeleton_arg));
+  view::DancePoints points = view::dance_points(bvh, path);
+  view::DanceFrame frame = view::frame_dance(bvh, points, r.skeleton, r.up, path);
+  view::turn_y_up(points, frame.to_y_up);
+  return view::encode_dance(std::filesystem::path(path).filename().string(), points, std::move(frame.limbs));
 }
 
 // The song's beats (the `exact` audio preset, DESIGN §9) within the page's length, in seconds.
@@ -93,8 +80,8 @@ double megabytes(std::size_t bytes) { return static_cast<double>(bytes) / 1e6; }
 
 int write_page(const Request& r) {
   view::PageContent page;
-  page.dances.push_back(load_dance(r.dance, r.skeleton));
-  for (const std::string& path : r.compare) page.dances.push_back(load_dance(path, r.skeleton));
+  page.dances.push_back(load_dance(r.dance, r));
+  for (const std::string& path : r.compare) page.dances.push_back(load_dance(path, r));
   if (!r.feedback.empty()) page.feedback = view::read_feedback(r.feedback);
   if (!r.music.empty()) {
     const audio::Audio song = audio::decode_audio(r.music, {.quiet = true});
@@ -144,9 +131,14 @@ int main(int argc, char** argv) {
                  "a feedback file (enhance --feedback F.json, schema dancepro.feedback v1): per-beat "
                  "offsets, summary, worst passages, per-limb amplitude bars");
   app.add_option("--skeleton", r.skeleton,
-                 "the joint map that colours the limbs: a preset (" + preset_list() +
-                     "), a MAP.yaml, or auto (the first preset that matches; a skeleton none matches "
-                     "is drawn in one colour)")
+                 "the joint map that colours the limbs and finds the feet and spine for --up auto: a "
+                 "preset (" + preset_list() + "), a MAP.yaml, or auto (the preset that finds the most roles; "
+                 "a skeleton none fits is drawn in one colour)")
+      ->capture_default_str();
+  app.add_option("--up", r.up,
+                 "the files' up axis: auto (detected from each dance under its joint map; y where no map "
+                 "fits), x, y, z, -x, -y or -z; the page turns it to y")
+      ->check(CLI::IsMember({"auto", "x", "y", "z", "-x", "-y", "-z"}))
       ->capture_default_str();
   std::string song_format = "auto";
   app.add_option("--song-format", song_format,

@@ -3,6 +3,7 @@
 # of web/viewer/, embedded at build time (cmake/EmbedFiles.cmake).
 target_sources(dancepro PRIVATE
   dance_points.cpp
+  dance_frame.cpp
   limbs.cpp
   quantised_positions.cpp
   feedback.cpp

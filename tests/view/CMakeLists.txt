@@ -3,6 +3,7 @@
 dancepro_test_suite(view SOURCES
   view_fixtures.cpp
   dance_points_test.cpp
+  dance_frame_test.cpp
   limbs_test.cpp
   quantised_positions_test.cpp
   feedback_test.cpp

@@ -138,6 +138,10 @@ TEST_F(ViewToolBadInput, AnOriginalSongBrowsersCannotPlay) {
                   out_, "browsers do not play .aiff");
 }
 
+TEST_F(ViewToolBadInput, AnUpAxisThatIsNoAxis) {
+  expect_rejected(with_out({"--dance", test::val_dance().string(), "--up", "w"}), out_, "--up");
+}
+
 TEST_F(ViewToolBadInput, ABitrateOutsideOpusRange) {
   expect_rejected(with_out({"--dance", test::val_dance().string(), "--song-kbps", "500"}), out_, "--song-kbps");
 }

@@ -33,8 +33,8 @@ namespace {
 
 using namespace dancepro;
 
-// What a page may weigh and still be mailed (issue 17): the song goes in re-encoded when the
-// original would push the page past it.
+// What a page may weigh and still be mailed (issue 17): with --song-format auto the song goes in
+// re-encoded when the original would push the page past it (page_song.hpp).
 constexpr std::size_t kPageBudgetBytes = 5'000'000;
 
 struct Request {
@@ -101,8 +101,8 @@ int write_page(const Request& r) {
   if (page.feedback) std::printf(", feedback");
   std::printf(", %.2f MB\n", megabytes(html.size()));
   if (html.size() > kPageBudgetBytes)
-    std::printf("note: the page is over the %.0f MB budget; a lower --song-kbps or fewer --compare dances "
-                "make it smaller\n",
+    std::printf("note: the page is over the %.0f MB budget; --song-format opus, a lower --song-kbps or fewer "
+                "--compare dances make it smaller\n",
                 megabytes(kPageBudgetBytes));
   return 0;
 }

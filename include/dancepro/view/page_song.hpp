@@ -1,8 +1,9 @@
 // The song a `view` page embeds, as a data: URL the page's audio element plays.
 //
 // A page should stay small enough to mail (≤ 5 MB for an 80-second dance, issue 17) and open in
-// under a second, and its size is most of its opening time (bench/RESULTS.md: an 80-second page
-// of 4.9 MB opened in 1.4 s where the same page of 1.5 MB took 0.8 s). The AIST++ songs are
+// under a second, and its size weighs on its opening time (bench/RESULTS.md: on a loaded VM an
+// 80-second page of 4.9 MB was ready to play in 0.8–1.6 s where the same page of 1.5 MB took
+// 0.7–1.1 s). The AIST++ songs are
 // 320 kb/s MP3 (3.2 MB for 80 s, 4.3 MB once base64-encoded). So, unless told otherwise, the
 // original file goes in only when the browser plays its format, the page stays within its budget
 // with it, and it is compact already — at most twice what the re-encoded song would weigh, so

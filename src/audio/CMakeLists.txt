@@ -2,6 +2,7 @@
 # mel → dB → onsets → tempo → beats, the presets, the features of a dance, and encoding (Ogg/Opus).
 target_sources(dancepro PRIVATE
   decode.cpp
+  wav.cpp
   resample.cpp
   real_fft.cpp
   stft.cpp

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "dancepro/audio/wav.hpp"
 #include "dancepro/io/error.hpp"
 
 #ifdef DANCEPRO_WITH_SNDFILE
@@ -133,10 +134,11 @@ Audio decode_audio(const std::filesystem::path& path, const DecodeOptions& optio
 
 #else
 
+// Without libsndfile (DANCEPRO_WITH_SNDFILE=OFF, the GPU machine) only WAV is read (wav.hpp).
 Audio decode_audio(const std::filesystem::path& path, const DecodeOptions&) {
-  throw Error(path.string(),
-              "this build has no audio decoder (configured with DANCEPRO_WITH_SNDFILE=OFF); "
-              "decode the file elsewhere and pass samples");
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw Error(path.string(), "no such file");
+  return read_wav(path);
 }
 
 #endif

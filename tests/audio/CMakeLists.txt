@@ -4,6 +4,7 @@ dancepro_test_suite(audio SOURCES
   golden_cases.cpp
   wav_files.cpp
   decode_test.cpp
+  wav_test.cpp
   resample_test.cpp
   real_fft_test.cpp
   stft_test.cpp

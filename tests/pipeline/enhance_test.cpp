@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "dancepro/eval/pose_error.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/motion/forward_kinematics.hpp"
 #include "dancepro/motion/motion.hpp"
@@ -174,6 +175,27 @@ TEST(Enhance, AModeWhoseNetworkIsNotLoadedIsAnError) {
   EXPECT_THROW(aligner.enhance(val_inputs().bvh, "d", val_inputs().song, "s", options), Error);
   options.mode = EnhanceMode::Align;
   EXPECT_NO_THROW(aligner.enhance(val_inputs().bvh, "d", val_inputs().song, "s", options));
+}
+
+// The paper's Fig. 6: a professional dance enhanced with its own song should stay close to itself —
+// measured over the 20 validation dances as the PoseError (DESIGN §6.7 default: root-centred, the 20
+// non-root canonical joints) of the output against the input. The shipped models move them by
+// 2.150 (docs/training.md §5: their output is damped towards an average pose), far from issue 15's
+// aim of ≤ 0.5; this pins the shipped models' value, to be updated with them.
+TEST(Enhance, AProfessionalDanceWithItsOwnSongStaysCloseToItself) {
+  double sum = 0;
+  for (int i = 0; i < 20; ++i) {
+    const testing::ValInputs& v = testing::val_inputs(i);
+    const EnhanceResult result = run_mode(v.bvh, EnhanceMode::Full, v.song);
+    const motion::Motion in = motion::motion_from_bvh(v.bvh), out = motion::motion_from_bvh(result.bvh);
+    const std::vector<int> joints(result.rig.canonical.begin() + 1, result.rig.canonical.end());
+    sum += eval::pose_error(motion::root_relative_positions(out), motion::root_relative_positions(in),
+                            in.joint_count(), joints);
+  }
+  const double mean = sum / 20;
+  RecordProperty("professional_self_pose_error", std::to_string(mean));
+  // A DTW path moves with the last bits of the affinity, which differ between CPUs' kernels.
+  EXPECT_NEAR(mean, 2.1503, 0.01);
 }
 
 TEST(Enhance, TheDefaultOutputIsBesideTheInputAndNeverTheInput) {

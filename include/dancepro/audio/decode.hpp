@@ -3,8 +3,7 @@
 // Decoding goes through libsndfile (WAV, AIFF, FLAC, Ogg Vorbis/Opus and, from libsndfile 1.1, MP3
 // — the AIST++ songs are MP3), which is also what the reference outputs were made with
 // (python-soundfile 0.12 on libsndfile 1.2, ../shared/golden/README.md). A build without
-// libsndfile (DANCEPRO_WITH_SNDFILE=OFF, as on the GPU machine) has no decoder: decode_audio then
-// throws, and everything that starts from samples still works.
+// libsndfile (DANCEPRO_WITH_SNDFILE=OFF, as on the GPU machine) reads WAV files only (wav.hpp).
 #pragma once
 
 #include <filesystem>
@@ -22,7 +21,7 @@ struct Audio {
   double duration_seconds() const { return sample_rate > 0 ? samples.size() / sample_rate : 0; }
 };
 
-// Whether this build can decode files (it was built with libsndfile).
+// Whether this build decodes every format above (it was built with libsndfile); without, WAV only.
 bool have_decoder();
 
 struct DecodeOptions {
@@ -36,8 +35,8 @@ struct DecodeOptions {
 // Reads the whole file as float and mixes it down to mono by the channel mean, in float32 as
 // librosa.load(mono=True) does: (c0 + c1 + …) / C, summed in channel order.
 // Throws dancepro::Error("PATH: …") for a missing, unreadable, corrupt or unsupported file, a file
-// with no channels, no sample rate or no samples, a non-finite sample, and in a build without a
-// decoder.
+// with no channels, no sample rate or no samples, a non-finite sample, and in a build without
+// libsndfile a file that is not a WAV.
 Audio decode_audio(const std::filesystem::path& path, const DecodeOptions& options = {});
 
 // The channel mean of interleaved frames (frame-major: c0 c1 … c0 c1 …), in float32 and channel

@@ -87,20 +87,9 @@ int enhance_one(const Request& r, const Enhancer& enhancer, const ReportContext&
   paths.report = r.report;
   paths.plot = r.plot;
   paths.decimals = r.decimals;
-  check_outputs(paths, r.dance, r.music);
-  if (!paths.plot.empty() && r.options.mode == EnhanceMode::Spatial)
-    throw Error(paths.plot.string(), "--plot shows the alignment, which --mode spatial does not compute");
-  EnhanceOptions options = r.options;
-  options.keep_affinity = !paths.plot.empty();
   // One dance decodes on this thread alone: the decoder's own notes may be silenced (one `error:`).
-  const EnhanceResult result = enhancer.enhance_files(r.dance, r.music, options, {.quiet = true});
-  ReportContext context = base;
-  context.dance = r.dance;
-  context.song = r.music;
-  context.output = paths.bvh;
-  context.options = options;
-  write_outputs(paths, context, result, enhancer.models());
-  std::fputs(enhance_summary(context, result).c_str(), stdout);
+  const WrittenResult written = enhance_to_files(enhancer, r.dance, r.music, r.options, paths, base, {.quiet = true});
+  std::fputs(enhance_summary(written.context, written.result).c_str(), stdout);
   return 0;
 }
 

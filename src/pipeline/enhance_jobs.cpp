@@ -134,16 +134,8 @@ std::vector<JobOutcome> run_jobs(const Enhancer& enhancer, std::span<const Enhan
         if (!job.problem.empty()) throw Error(job.dance.string(), job.problem);
         EnhanceOptions own = options;
         own.music_offset_s = job.music_offset_s;
-        own.keep_affinity = !outputs.plot_format.empty();
-        const OutputPaths paths = job_outputs(outputs, job);
-        check_outputs(paths, job.dance, job.song);
-        const EnhanceResult result = enhancer.enhance_files(job.dance, job.song, own);
-        ReportContext here = context;
-        here.dance = job.dance;
-        here.song = job.song;
-        here.output = paths.bvh;
-        here.options = own;
-        write_outputs(paths, here, result, enhancer.models());
+        const EnhanceResult result =
+            enhance_to_files(enhancer, job.dance, job.song, own, job_outputs(outputs, job), context).result;
         outcome.ok = true;
         outcome.frames = result.bvh.frame_count;
         outcome.fps = result.bvh.fps();

@@ -39,4 +39,20 @@ void write_outputs(const OutputPaths& paths, const ReportContext& context, const
   if (!paths.plot.empty()) write_affinity_plot(paths.plot, result);
 }
 
+WrittenResult enhance_to_files(const Enhancer& enhancer, const std::filesystem::path& dance,
+                               const std::filesystem::path& song, const EnhanceOptions& options,
+                               const OutputPaths& paths, ReportContext context, const audio::DecodeOptions& decoding) {
+  check_outputs(paths, dance, song);
+  if (!paths.plot.empty() && options.mode == EnhanceMode::Spatial)
+    throw Error(paths.plot.string(), "a plot shows the alignment, which --mode spatial does not compute");
+  context.dance = dance;
+  context.song = song;
+  context.output = paths.bvh;
+  context.options = options;
+  context.options.keep_affinity = !paths.plot.empty();
+  WrittenResult written{enhancer.enhance_files(dance, song, context.options, decoding), context};
+  write_outputs(paths, written.context, written.result, enhancer.models());
+  return written;
+}
+
 }  // namespace dancepro::pipeline

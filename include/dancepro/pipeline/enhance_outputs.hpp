@@ -26,4 +26,17 @@ void check_outputs(const OutputPaths& paths, const std::filesystem::path& dance,
 void write_outputs(const OutputPaths& paths, const ReportContext& context, const EnhanceResult& result,
                    const Models& models);
 
+// One dance from its files to its outputs: the outputs checked (check_outputs; and a plot needs an
+// alignment, which --mode spatial does not compute), the dance enhanced (the affinity kept when
+// a plot is asked for), everything written. `context` gives the device and threads; its files and
+// options are filled in. Returns the result and the context the report was written with.
+struct WrittenResult {
+  EnhanceResult result;
+  ReportContext context;
+};
+WrittenResult enhance_to_files(const Enhancer& enhancer, const std::filesystem::path& dance,
+                               const std::filesystem::path& song, const EnhanceOptions& options,
+                               const OutputPaths& paths, ReportContext context,
+                               const audio::DecodeOptions& decoding = {});
+
 }  // namespace dancepro::pipeline

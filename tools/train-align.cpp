@@ -10,6 +10,6 @@
 int main(int argc, char** argv) {
   namespace train = dancepro::train;
   return train::run_training_tool<train::AlignTrainingConfig>(
-      argc, argv, "Train the alignment network (MotionEnc + MusicEnc, triplet loss; DESIGN 5.6).",
+      argc, argv, "align", "Train the alignment network (MotionEnc + MusicEnc, triplet loss; DESIGN 5.6).",
       &train::align_training_schema, &train::validate, &train::train_alignment);
 }

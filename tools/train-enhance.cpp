@@ -11,7 +11,7 @@
 int main(int argc, char** argv) {
   namespace train = dancepro::train;
   return train::run_training_tool<train::EnhanceTrainingConfig>(
-      argc, argv,
+      argc, argv, "enhance",
       "Train the enhancement network (DanceEnc + warp + decoder; L1 + velocity loss) on the "
       "ground-truth alignment, then fine-tune it on the alignment network's DTW paths (DESIGN 5.6).",
       &train::enhance_training_schema, &train::validate, &train::train_enhancement);

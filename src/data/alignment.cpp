@@ -42,6 +42,27 @@ SparseAlignment path_alignment(const align::Path& path, int frames) {
   return w;
 }
 
+SparseAlignment best_match_alignment(std::span<const std::int64_t> rows, int frames) {
+  if (rows.size() != static_cast<std::size_t>(frames))
+    throw Error("best matches: " + std::to_string(rows.size()) + " for " + std::to_string(frames) + " music frames");
+  SparseAlignment w{frames, {}};
+  w.entries.reserve(rows.size());
+  for (int j = 0; j < frames; ++j) {
+    if (rows[j] < 0 || rows[j] >= frames)
+      throw Error("best match of music frame " + std::to_string(j) + " is amateur frame " + std::to_string(rows[j]) +
+                  ", outside the " + std::to_string(frames) + " frames");
+    w.entries.push_back({static_cast<std::int32_t>(rows[j]), j, 1.0f});
+  }
+  return w;
+}
+
+SparseAlignment identity_alignment(int frames) {
+  SparseAlignment w{frames, {}};
+  w.entries.reserve(static_cast<std::size_t>(frames));
+  for (int j = 0; j < frames; ++j) w.entries.push_back({j, j, 1.0f});
+  return w;
+}
+
 SparseAlignment crop_alignment(const SparseAlignment& alignment, CropWindow window) {
   if (window.start == 0 && window.length == alignment.frames) return alignment;
   SparseAlignment w{window.length, {}};

@@ -30,15 +30,71 @@ void put_channels_first(const std::vector<float>& frames_by_channels, int channe
 
 }  // namespace
 
+BatchLayout parse_batch_layout(const std::string& name, const std::string& key) {
+  if (name == "padded") return BatchLayout::Padded;
+  if (name == "bucketed") return BatchLayout::Bucketed;
+  throw Error(key + ": expected padded or bucketed, got '" + name + "'");
+}
+
+std::int64_t batches_per_epoch(int examples, int batch_size) {
+  if (batch_size < 1) throw Error("batch size must be at least 1");
+  return (static_cast<std::int64_t>(examples) + batch_size - 1) / batch_size;
+}
+
+std::vector<std::vector<int>> bucketed_epoch_batches(std::uint64_t seed, std::int64_t epoch,
+                                                     std::span<const int> lengths, int batch_size,
+                                                     int pool_batches) {
+  if (pool_batches < 1) throw Error("data.bucket_pool: must be at least 1 batch");
+  const int examples = static_cast<int>(lengths.size());
+  if (examples == 0) return {};
+  // The padded layout's permutation (one batch of everything), so that both layouts draw the
+  // same order and only the grouping differs.
+  std::vector<int> order = epoch_batches(seed, epoch, examples, examples).front();
+  const std::int64_t pool = static_cast<std::int64_t>(pool_batches) * batch_size;
+  std::vector<std::vector<int>> batches;
+  for (std::int64_t first = 0; first < examples; first += pool) {
+    const auto begin = order.begin() + first, end = order.begin() + std::min<std::int64_t>(examples, first + pool);
+    std::stable_sort(begin, end, [&](int a, int b) { return lengths[a] < lengths[b]; });
+    for (auto b = begin; b < end; b += std::min<std::int64_t>(batch_size, end - b))
+      batches.emplace_back(b, b + std::min<std::int64_t>(batch_size, end - b));
+  }
+  // Shuffle the batches, so that an epoch does not run from short to long pools' ends in a
+  // pattern, and the one smaller batch is not always at the same place.
+  std::uint64_t state = io::derive_seed(seed ^ 0x6275636bull, {static_cast<std::uint64_t>(epoch)});
+  for (std::size_t i = batches.size(); i > 1; --i) {
+    state = io::splitmix64(state);
+    std::swap(batches[i - 1], batches[below(state, i)]);
+  }
+  return batches;
+}
+
 BatchPlan plan_batch(const TrainingSet& set, std::uint64_t seed, std::int64_t epoch, std::int64_t index,
-                     int batch_size, int total_length, bool random_crop) {
-  const auto batches = epoch_batches(seed, epoch, set.size(), batch_size);
+                     const BatchingOptions& options, const std::function<int(int)>& needed_length,
+                     int multiple) {
+  const int total = options.total_length;
+  std::vector<std::vector<int>> batches;
+  if (options.layout == BatchLayout::Padded) {
+    batches = epoch_batches(seed, epoch, set.size(), options.batch_size);
+  } else {
+    // A window's length does not depend on where it is cropped: sort by it before cropping.
+    std::vector<int> lengths(static_cast<std::size_t>(set.size()));
+    for (int e = 0; e < set.size(); ++e) lengths[e] = std::min(set.frames(e), total);
+    batches = bucketed_epoch_batches(seed, epoch, lengths, options.batch_size, options.pool_batches);
+  }
   if (index < 0 || index >= static_cast<std::int64_t>(batches.size()))
     throw Error("batch " + std::to_string(index) + " of an epoch of " + std::to_string(batches.size()));
   BatchPlan plan;
-  plan.examples = batches[static_cast<std::size_t>(index)];
-  for (const int e : plan.examples)
-    plan.windows.push_back(crop_window(set.frames(e), total_length, random_crop, seed, epoch, e));
+  plan.examples = std::move(batches[static_cast<std::size_t>(index)]);
+  int longest = 0;
+  for (const int e : plan.examples) {
+    plan.windows.push_back(crop_window(set.frames(e), total, options.random_crop, seed, epoch, e));
+    longest = std::max(longest, plan.windows.back().length);
+  }
+  plan.padded_length = total;
+  if (options.layout == BatchLayout::Bucketed) {
+    const int needed = (needed_length(longest) + multiple - 1) / multiple * multiple;
+    plan.padded_length = std::min(total, needed);
+  }
   return plan;
 }
 

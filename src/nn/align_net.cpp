@@ -2,6 +2,8 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
+
 namespace dancepro::nn {
 
 AlignNetImpl::AlignNetImpl(const AlignNetConfig& config) {
@@ -18,6 +20,10 @@ AlignLatents AlignNetImpl::forward(const torch::Tensor& motion_features,
                                    const torch::Tensor& music_features,
                                    const torch::Tensor& padding) {
   return {motion_enc(motion_features, padding), music_enc(music_features, padding)};
+}
+
+int AlignNetImpl::padding_independent_length(int frames) const {
+  return frames + std::max(motion_enc->right_reach(), music_enc->right_reach());
 }
 
 }  // namespace dancepro::nn

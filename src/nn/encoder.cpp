@@ -56,17 +56,21 @@ EncoderImpl::EncoderImpl(const ConvStackConfig& convs_config, const TransformerC
       leaky_(convs_config.activation == "leaky_relu"),
       slope_(convs_config.leaky_slope),
       padded_output_(padded_output) {
+  strides_ = convs_config.strides;
   if (use_convs) {
     convs = register_module("convs", torch::nn::ModuleList());
     int in = convs_config.in_channels;
+    int input_frames_per_frame = 1;  // of this level's input
     for (std::size_t l = 0; l < convs_config.widths.size(); ++l) {
       convs->push_back(ConvBlock(in, convs_config.widths[l], convs_config.strides[l], convs_config));
       in = convs_config.widths[l];
+      reach_ += convs_config.kernel / 2 * input_frames_per_frame;
+      input_frames_per_frame *= convs_config.strides[l];
     }
-    strides_ = convs_config.strides;
   } else {
     linear = register_module("linear", torch::nn::Linear(in_channels_, width_));
     kaiming_init(linear->weight, linear->bias);
+    reach_ = downsampling() - 1;
   }
   band_ = pooled_band(full_resolution_band(attention), strides_);
   if (use_transformer)
@@ -111,7 +115,9 @@ torch::Tensor EncoderImpl::forward(const torch::Tensor& features, const torch::T
     }
     x = x.transpose(1, 2);
   } else {
-    x = activate(linear(features.transpose(1, 2)), leaky_, slope_);
+    x = activate(linear(features.transpose(1, 2)), leaky_, slope_);  // [B, T̄, d]
+    if (const int factor = downsampling(); factor > 1)
+      x = torch::avg_pool1d(x.transpose(1, 2), {factor}, {factor}).transpose(1, 2);
   }
 
   const torch::Tensor latent_pad = padding.defined() ? latent_padding(padding) : torch::Tensor();

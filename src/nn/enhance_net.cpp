@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <string>
 
 #include "dancepro/io/error.hpp"
@@ -59,8 +60,15 @@ EnhanceNetImpl::EnhanceNetImpl(const EnhanceNetConfig& config) : strides_(config
   validate(config);
   dance_enc = register_module(
       "dance_enc", Encoder(config.dance_enc, config.transformer, config.attention,
-                           /*use_convs=*/true, /*use_transformer=*/true, PaddedOutput::Kept));
+                           config.use_convs, config.use_transformer, PaddedOutput::Kept));
   decoder = register_module("decoder", Decoder(config.dance_enc.widths.back(), config.decoder));
+}
+
+int EnhanceNetImpl::padding_independent_length(int frames) const {
+  const int factor = downsampling();
+  const int next_latent = (std::max(frames, 1) - 1) / factor + 1;
+  const int needed = factor * next_latent + dance_enc->right_reach() + 1;
+  return (needed + factor - 1) / factor * factor;
 }
 
 torch::Tensor EnhanceNetImpl::forward(const torch::Tensor& directions,

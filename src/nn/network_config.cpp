@@ -104,6 +104,15 @@ io::ConfigSchema enhance_net_schema(EnhanceNetConfig& config) {
                       "output channels of each decoder layer; the last is the output");
   schema.emplace_back("model.decoder.scales", &config.decoder.scales,
                       "linear upsampling factor before each decoder layer");
+  schema.emplace_back("model.use_convs", &config.use_convs,
+                      "false: a per-frame Linear and frame averaging replace DanceEnc's convs "
+                      "(the paper's Transformer-only DanceEnc)");
+  schema.emplace_back("model.use_transformer", &config.use_transformer,
+                      "false: DanceEnc's convs alone (the paper's ConvNet-only DanceEnc)");
+  schema.emplace_back("model.alignment", &config.alignment,
+                      "the warp it is trained and run with: dtw (the paper's model), best_match "
+                      "(W/O DTW) or none (W/O Alignment: the identity)",
+                      std::vector<std::string>{"dtw", "best_match", "none"});
   return schema;
 }
 
@@ -122,8 +131,18 @@ void validate(const AlignNetConfig& config) {
   validate_attention(config.attention);
 }
 
+EnhanceAlignment enhance_alignment(const EnhanceNetConfig& config) {
+  if (config.alignment == "dtw") return EnhanceAlignment::Dtw;
+  if (config.alignment == "best_match") return EnhanceAlignment::BestMatch;
+  if (config.alignment == "none") return EnhanceAlignment::None;
+  fail("model.alignment", "expected dtw, best_match or none, got '" + config.alignment + "'");
+}
+
 void validate(const EnhanceNetConfig& config) {
   validate_convs(config.dance_enc, "model.dance_enc");
+  if (!config.use_convs && !config.use_transformer)
+    fail("model.use_convs", "at least one of use_convs and use_transformer must be true");
+  enhance_alignment(config);
   validate_transformer(config.transformer, config.dance_enc.widths.back());
   validate_attention(config.attention);
   const DecoderConfig& d = config.decoder;

@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "dancepro/data/batch.hpp"
@@ -10,6 +11,7 @@
 #include "dancepro/train/alignment_paths.hpp"
 #include "dancepro/train/autocast.hpp"
 #include "dancepro/train/batch_prefetcher.hpp"
+#include "dancepro/train/layout_losses.hpp"
 #include "dancepro/train/run_setup.hpp"
 #include "dancepro/train/validation.hpp"
 
@@ -19,8 +21,11 @@ LoopEnd train_alignment(const AlignTrainingConfig& config, const std::string& co
                         const RunDirectory& run, bool resume) {
   const auto started = std::chrono::steady_clock::now();  // time_limit_s counts loading too
   validate(config);
-  const c10::Device device = start_training(config.training);
-  const StageData data = load_stage_data(config.data, config.training.threads);
+  // Everything a start can fail on is checked before the run directory exists or anything is
+  // printed (begin_run): the device, the data, the checkpoint.
+  StartReport report;
+  const c10::Device device = start_training(config.training, report);
+  const StageData data = load_stage_data(config.data, config.training.threads, report);
 
   nn::AlignNet net(config.model);
   net->to(device);
@@ -40,18 +45,23 @@ LoopEnd train_alignment(const AlignTrainingConfig& config, const std::string& co
   context.save_model = [&] { nn::save_align_net(net, config.model, run.model()); };
   context.started = started;
 
+  // A new run (or one resumed before its first checkpoint) may start from a model's weights.
+  if (!config.training.init_model.empty() && !(resume && std::filesystem::exists(run.last_checkpoint())))
+    init_from_model(*net, config.training.init_model, "align", report);
   MetricsLog log(run.metrics());
-  TrainingProgress progress = restore_progress(context, "align", resume, device, log);
+  TrainingProgress progress = restore_progress(context, "align", resume, device, log, report);
   apply_optimiser_config(*optimiser, config.optimiser);
+  check_model_will_exist(progress, config.training.epochs, run);
+  begin_run(run, config_yaml, resume, report);
 
   const auto& schedule = config.training;
-  const int examples = data.train.size();
-  const std::int64_t batches = (examples + schedule.batch_size - 1) / schedule.batch_size;
+  const data::BatchingOptions batching = batching_options(config.data, schedule);
+  const std::int64_t batches = data::batches_per_epoch(data.train.size(), schedule.batch_size);
   BatchPrefetcher prefetcher(
       [&, batch_threads = device.is_cuda() ? 8 : 1](std::int64_t epoch, std::int64_t b) {
         const data::BatchPlan plan = data::plan_batch(data.train, static_cast<std::uint64_t>(schedule.seed), epoch, b,
-                                                      schedule.batch_size, config.data.total_length, config.data.random_crop);
-        data::BatchRequest request = data::align_request(config.data.total_length);
+                                                      batching, [&](int frames) { return net->padding_independent_length(frames); });
+        data::BatchRequest request = data::align_request(plan.padded_length);
         request.threads = batch_threads;
         return data::make_batch(data.train, plan.examples, plan.windows, request);
       },
@@ -69,13 +79,21 @@ LoopEnd train_alignment(const AlignTrainingConfig& config, const std::string& co
       AutocastScope autocast(device, schedule.bf16);
       const nn::AlignLatents latents =
           net->forward(batch.motion_features.to(device), batch.music.to(device), batch.padding.to(device));
-      loss = config.loss.corr_w * nn::triplet_alignment_loss(latents.motion.to(torch::kFloat32), latents.music.to(torch::kFloat32),
-                                                             batch.anchors.to(device), negatives,
-                                                             {.margin = config.loss.margin, .eps = config.loss.eps});
+      // The authors' loss at T̄ = data.total_length whatever the batch's own T̄ (layout_losses.hpp).
+      loss = config.loss.corr_w * reference_triplet_loss(latents.motion.to(torch::kFloat32), latents.music.to(torch::kFloat32),
+                                                         batch.anchors.to(device), negatives,
+                                                         {.margin = config.loss.margin, .eps = config.loss.eps},
+                                                         config.data.total_length);
     }
+    const double value = loss.item<double>();
+    const NamedValues counts = {{"frames", static_cast<double>(batch.real_frames)},
+                                {"padded_frames", static_cast<double>(batch.padding.numel())}};
+    if (!std::isfinite(value)) return {{"loss", value}};  // run_epochs stops the run; no step
     loss.backward();
     optimiser->step();
-    return {{"loss", loss.item<double>()}, {"frames", static_cast<double>(batch.real_frames)}};
+    NamedValues values = {{"loss", value}};
+    values.insert(values.end(), counts.begin(), counts.end());
+    return values;
   };
   if (data.val.size() > 0) {
     hooks.validate = [&]() -> NamedValues {

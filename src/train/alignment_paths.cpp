@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include "dancepro/align/best_match.hpp"
 #include "dancepro/align/dtw.hpp"
 #include "dancepro/data/batch.hpp"
 #include "dancepro/io/error.hpp"
@@ -15,11 +16,33 @@
 namespace dancepro::train {
 namespace {
 
-// DESIGN §5.4: the stride-1 encoders need T̄ ≥ T + 48 for padding-independent outputs.
-int padded_length(int frames) { return (frames + 48 + 7) / 8 * 8; }
+// DESIGN §5.4: the stride-1 encoders need T̄ ≥ T + 48 for padding-independent outputs (the
+// network's own reach, for other kernels), rounded up to 8 frames.
+int padded_length(const nn::AlignNet& net, int frames) { return (net->padding_independent_length(frames) + 7) / 8 * 8; }
+
+// The min–max normalised affinity of copy `e` alone, [T̄, T̄] on `device` (its L × L block is
+// what DTW and the best matches take).
+torch::Tensor normalised_affinity(nn::AlignNet& net, const data::TrainingSet& set, int e,
+                                  const c10::Device& device, bool bf16) {
+  const int frames = set.frames(e);
+  const int examples[] = {e};
+  const data::CropWindow windows[] = {{0, frames}};
+  const data::Batch batch = data::make_batch(set, examples, windows, data::align_request(padded_length(net, frames)));
+  torch::Tensor affinity;
+  {
+    AutocastScope autocast(device, bf16);
+    const nn::AlignLatents latents = net->forward(batch.motion_features.to(device), batch.music.to(device), batch.padding.to(device));
+    affinity = nn::affinity(latents.motion.to(torch::kFloat32), latents.music.to(torch::kFloat32));
+  }
+  return nn::minmax_normalise(affinity)[0];
+}
+
+torch::Tensor host_block(const torch::Tensor& normalised, int frames) {
+  return normalised.narrow(0, 0, frames).narrow(1, 0, frames).to(torch::kFloat32).cpu().contiguous();
+}
 
 align::Path cpu_path(const torch::Tensor& normalised, int frames) {
-  const torch::Tensor block = normalised.narrow(0, 0, frames).narrow(1, 0, frames).to(torch::kFloat32).cpu().contiguous();
+  const torch::Tensor block = host_block(normalised, frames);
   const Eigen::Map<const align::CostMatrix<float>> cost(block.data_ptr<float>(), frames, frames);
   return align::dtw(cost).path;
 }
@@ -81,16 +104,7 @@ std::vector<align::Path> predict_paths(nn::AlignNet& net, const data::TrainingSe
   io::Progress bar(label, set.size(), "dances");
   for (int e = 0; e < set.size(); ++e) {
     const int frames = set.frames(e);
-    const int examples[] = {e};
-    const data::CropWindow windows[] = {{0, frames}};
-    const data::Batch batch = data::make_batch(set, examples, windows, data::align_request(padded_length(frames)));
-    torch::Tensor affinity;
-    {
-      AutocastScope autocast(device, bf16);
-      const nn::AlignLatents latents = net->forward(batch.motion_features.to(device), batch.music.to(device), batch.padding.to(device));
-      affinity = nn::affinity(latents.motion.to(torch::kFloat32), latents.music.to(torch::kFloat32));
-    }
-    const torch::Tensor normalised = nn::minmax_normalise(affinity)[0];
+    const torch::Tensor normalised = normalised_affinity(net, set, e, device, bf16);
 #ifdef DANCEPRO_WITH_CUDA
     paths.push_back(dtw == DtwPlace::Cuda ? cuda_path(normalised, frames) : cpu_path(normalised, frames));
 #else
@@ -102,6 +116,42 @@ std::vector<align::Path> predict_paths(nn::AlignNet& net, const data::TrainingSe
   bar.finish();
   if (was_training) net->train();
   return paths;
+}
+
+std::vector<BestMatches> predict_best_matches(nn::AlignNet& net, const data::TrainingSet& set,
+                                              const c10::Device& device, bool bf16, const std::string& label) {
+  const bool was_training = net->is_training();
+  net->eval();
+  torch::NoGradGuard no_grad;
+  std::vector<BestMatches> matches;
+  matches.reserve(set.size());
+  io::Progress bar(label, set.size(), "dances");
+  for (int e = 0; e < set.size(); ++e) {
+    const int frames = set.frames(e);
+    const torch::Tensor block = host_block(normalised_affinity(net, set, e, device, bf16), frames);
+    const Eigen::Map<const align::CostMatrix<float>> cost(block.data_ptr<float>(), frames, frames);
+    matches.push_back(align::best_row_per_column(cost));
+    bar.advance();
+  }
+  bar.finish();
+  if (was_training) net->train();
+  return matches;
+}
+
+std::vector<data::SparseAlignment> best_match_alignments(std::span<const BestMatches> matches,
+                                                         const data::TrainingSet& set) {
+  if (matches.size() != static_cast<std::size_t>(set.size())) throw Error("one set of best matches per copy of the set");
+  std::vector<data::SparseAlignment> out;
+  out.reserve(matches.size());
+  for (int e = 0; e < set.size(); ++e) out.push_back(data::best_match_alignment(matches[e], set.frames(e)));
+  return out;
+}
+
+std::vector<data::SparseAlignment> identity_alignments(const data::TrainingSet& set) {
+  std::vector<data::SparseAlignment> out;
+  out.reserve(static_cast<std::size_t>(set.size()));
+  for (int e = 0; e < set.size(); ++e) out.push_back(data::identity_alignment(set.frames(e)));
+  return out;
 }
 
 std::vector<data::SparseAlignment> path_alignments(std::span<const align::Path> paths,

@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -13,6 +14,7 @@
 #include "dancepro/train/alignment_paths.hpp"
 #include "dancepro/train/autocast.hpp"
 #include "dancepro/train/batch_prefetcher.hpp"
+#include "dancepro/train/layout_losses.hpp"
 #include "dancepro/train/run_setup.hpp"
 #include "dancepro/train/validation.hpp"
 
@@ -25,30 +27,57 @@ std::string names_of(const data::TrainingSet& set) {
   return names;
 }
 
-void write_paths(const std::filesystem::path& path, const std::vector<align::Path>& paths,
-                 const data::TrainingSet& set, const std::string& model) {
+// The fine-tuning alignments of the train copies are computed once per run and kept in the run
+// directory as their cells (row, col): a DTW path's, or for W/O DTW one best match per column.
+using Cells = std::vector<align::Path>;
+
+Cells cells_of(std::span<const BestMatches> matches) {
+  Cells cells;
+  for (const auto& m : matches) {
+    align::Path c(m.size());
+    for (std::size_t j = 0; j < m.size(); ++j) c[j] = {m[j], static_cast<std::int64_t>(j)};
+    cells.push_back(std::move(c));
+  }
+  return cells;
+}
+
+std::vector<BestMatches> matches_of(const Cells& cells) {
+  std::vector<BestMatches> matches;
+  for (const auto& c : cells) {
+    BestMatches m(c.size());
+    for (std::size_t j = 0; j < c.size(); ++j) m[j] = c[j].row;
+    matches.push_back(std::move(m));
+  }
+  return matches;
+}
+
+void write_cells(const std::filesystem::path& path, const Cells& all, const data::TrainingSet& set,
+                 const std::string& model, const std::string& method) {
   std::vector<std::int32_t> cells;
   std::vector<std::int64_t> lengths;
-  for (const auto& p : paths) {
+  for (const auto& p : all) {
     lengths.push_back(static_cast<std::int64_t>(p.size()));
     for (const auto& step : p) cells.insert(cells.end(), {static_cast<std::int32_t>(step.row), static_cast<std::int32_t>(step.col)});
   }
   nn::TensorFile file;
   file.tensors.emplace_back("cells", torch::tensor(cells, torch::kInt32).reshape({-1, 2}));
   file.tensors.emplace_back("lengths", torch::tensor(lengths, torch::kInt64));
-  file.metadata = {{"alignment_model", model}, {"copies", names_of(set)}};
+  file.metadata = {{"alignment_model", model}, {"copies", names_of(set)}, {"method", method}};
   nn::write_tensor_file(path, file);
 }
 
-// The stored paths, if they were made for exactly this set's copies.
-std::optional<std::vector<align::Path>> read_paths(const std::filesystem::path& path, const data::TrainingSet& set) {
+// The stored cells, if they were made for exactly this set's copies by `method`. (Files written
+// before the method was recorded hold DTW paths.)
+std::optional<Cells> read_cells(const std::filesystem::path& path, const data::TrainingSet& set, const std::string& method) {
   if (!std::filesystem::exists(path)) return std::nullopt;
   const nn::TensorFile file = nn::read_tensor_file(path);
   const auto copies = file.metadata.find("copies");
   if (copies == file.metadata.end() || copies->second != names_of(set)) return std::nullopt;
+  const auto stored = file.metadata.find("method");
+  if ((stored == file.metadata.end() ? std::string("dtw") : stored->second) != method) return std::nullopt;
   torch::Tensor cells, lengths;
   for (const auto& [name, t] : file.tensors) (name == "cells" ? cells : lengths) = t;
-  std::vector<align::Path> paths;
+  Cells all;
   const auto* c = cells.data_ptr<std::int32_t>();
   for (std::int64_t i = 0, at = 0; i < lengths.numel(); ++i) {
     align::Path p(static_cast<std::size_t>(lengths[i].item<std::int64_t>()));
@@ -56,9 +85,18 @@ std::optional<std::vector<align::Path>> read_paths(const std::filesystem::path& 
       step = {c[2 * at], c[2 * at + 1]};
       ++at;
     }
-    paths.push_back(std::move(p));
+    all.push_back(std::move(p));
   }
-  return paths;
+  return all;
+}
+
+const char* method_name(nn::EnhanceAlignment kind) {
+  switch (kind) {
+    case nn::EnhanceAlignment::Dtw: return "dtw";
+    case nn::EnhanceAlignment::BestMatch: return "best_match";
+    case nn::EnhanceAlignment::None: return "none";
+  }
+  return "";
 }
 
 }  // namespace
@@ -67,26 +105,24 @@ LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string
                           const RunDirectory& run, bool resume) {
   const auto started = std::chrono::steady_clock::now();  // time_limit_s counts loading too
   validate(config);
-  const c10::Device device = start_training(config.training);
-  const StageData data = load_stage_data(config.data, config.training.threads);
+  // Everything a start can fail on is checked before the run directory exists or anything is
+  // printed (begin_run): the device, the data, the alignment network, the checkpoint.
+  StartReport report;
+  const c10::Device device = start_training(config.training, report);
+  const StageData data = load_stage_data(config.data, config.training.threads, report);
   const auto& schedule = config.training;
+  const nn::EnhanceAlignment kind = nn::enhance_alignment(config.model);
+  const std::string method = method_name(kind);
 
   nn::EnhanceNet net(config.model);
   net->to(device);
   const auto optimiser = make_optimiser(net->parameters(), config.optimiser);
 
-  // The alignment network, for the pipeline's validation and for fine-tuning.
+  // The alignment network, for the pipeline's validation and for fine-tuning (not for W/O
+  // Alignment, which warps by the identity throughout).
   std::optional<nn::LoadedAlignNet> aligner;
-  std::vector<data::SparseAlignment> val_dtw;
   const DtwPlace dtw = parse_dtw_place(config.finetune.dtw, device);
-  if (!config.finetune.alignment_model.empty()) {
-    aligner = nn::load_align_net(config.finetune.alignment_model, device);
-    if (data.val.size() > 0) {
-      const auto paths = predict_paths(aligner->net, data.val, device, schedule.bf16, dtw, "val DTW paths");
-      std::fprintf(stderr, "val: TimeError of the alignment network's paths %.3f frames\n", mean_time_error(paths, data.val));
-      val_dtw = path_alignments(paths, data.val);
-    }
-  }
+  if (!config.finetune.alignment_model.empty()) aligner = nn::load_align_net(config.finetune.alignment_model, device);
 
   LoopContext context;
   context.model = net.ptr().get();
@@ -98,24 +134,53 @@ LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string
   context.save_model = [&] { nn::save_enhance_net(net, config.model, run.model()); };
   context.started = started;
 
+  // A new run (or one resumed before its first checkpoint) may start from a model's weights.
+  if (!config.training.init_model.empty() && !(resume && std::filesystem::exists(run.last_checkpoint())))
+    init_from_model(*net, config.training.init_model, "enhance", report);
   MetricsLog log(run.metrics());
-  TrainingProgress progress = restore_progress(context, "enhance", resume, device, log);
+  TrainingProgress progress = restore_progress(context, "enhance", resume, device, log, report);
   apply_optimiser_config(*optimiser, config.optimiser);
+  check_model_will_exist(progress, schedule.epochs + config.finetune.epochs, run);
+  begin_run(run, config_yaml, resume, report);
 
-  const int examples = data.train.size();
+  // The pipeline's alignments of the val copies: what the network is scored through.
+  std::vector<data::SparseAlignment> val_pipeline;
+  std::string pipeline_metric;
+  if (data.val.size() > 0 && kind == nn::EnhanceAlignment::None) {
+    val_pipeline = identity_alignments(data.val);
+    pipeline_metric = "val_pose_error_identity";
+  } else if (data.val.size() > 0 && aligner && kind == nn::EnhanceAlignment::Dtw) {
+    const auto paths = predict_paths(aligner->net, data.val, device, schedule.bf16, dtw, "val DTW paths");
+    std::fprintf(stderr, "val: TimeError of the alignment network's paths %.3f frames\n", mean_time_error(paths, data.val));
+    val_pipeline = path_alignments(paths, data.val);
+    pipeline_metric = "val_pose_error_dtw";
+  } else if (data.val.size() > 0 && aligner && kind == nn::EnhanceAlignment::BestMatch) {
+    const auto matches = predict_best_matches(aligner->net, data.val, device, schedule.bf16, "val best matches");
+    std::fprintf(stderr, "val: TimeError of the alignment network's best matches %.3f frames\n",
+                 mean_time_error(matches, data.val));
+    val_pipeline = best_match_alignments(matches, data.val);
+    pipeline_metric = "val_pose_error_best_match";
+  }
+
   const int factor = net->downsampling();
-  const std::int64_t batches = (examples + schedule.batch_size - 1) / schedule.batch_size;
-  std::vector<data::SparseAlignment> train_dtw;  // stage 2's alignments (empty in stage 1)
+  const data::BatchingOptions batching = batching_options(config.data, schedule);
+  const std::int64_t batches = data::batches_per_epoch(data.train.size(), schedule.batch_size);
+  // Stage 1 warps by the ground truth (zero on the padding), W/O Alignment by the identity; stage
+  // 2 by the alignment network's paths or best matches (the identity on the padding).
+  const std::vector<data::SparseAlignment> train_identity =
+      kind == nn::EnhanceAlignment::None ? identity_alignments(data.train) : std::vector<data::SparseAlignment>{};
+  std::vector<data::SparseAlignment> train_finetune;
   // One prefetcher per stage: the same (epoch, batch) differs between them (alignment, padding).
   const auto make_batches = [&, batch_threads = device.is_cuda() ? 8 : 1](bool finetuning) {
     return [&, batch_threads, finetuning](std::int64_t epoch, std::int64_t b) {
-      const data::BatchPlan plan = data::plan_batch(data.train, static_cast<std::uint64_t>(schedule.seed), epoch, b,
-                                                    schedule.batch_size, config.data.total_length, config.data.random_crop);
-      data::BatchRequest request = data::enhance_request(config.data.total_length, factor, finetuning);
+      const data::BatchPlan plan = data::plan_batch(data.train, static_cast<std::uint64_t>(schedule.seed), epoch, b, batching,
+                                                    [&](int frames) { return net->padding_independent_length(frames); },
+                                                    factor);
+      const bool identity_padding = finetuning || kind == nn::EnhanceAlignment::None;
+      data::BatchRequest request = data::enhance_request(plan.padded_length, factor, identity_padding);
       request.threads = batch_threads;
-      return data::make_batch(
-          data.train, plan.examples, plan.windows, request,
-          finetuning ? std::span<const data::SparseAlignment>(train_dtw) : std::span<const data::SparseAlignment>());
+      const std::vector<data::SparseAlignment>& alignments = finetuning ? train_finetune : train_identity;
+      return data::make_batch(data.train, plan.examples, plan.windows, request, alignments);
     };
   };
 
@@ -128,20 +193,24 @@ LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string
       AutocastScope autocast(device, schedule.bf16);
       const torch::Tensor output =
           net->forward(batch.amateur_directions.to(device), batch.alignment.to(device), padding).to(torch::kFloat32);
-      rec = nn::reconstruction_loss(output, target, padding);
-      vel = nn::velocity_loss(output, target, batch.bone_lengths.to(device), padding);
+      // The authors' loss at T̄ = data.total_length whatever the batch's own T̄ (layout_losses.hpp).
+      rec = reference_reconstruction_loss(output, target, padding, config.data.total_length);
+      vel = reference_velocity_loss(output, target, batch.bone_lengths.to(device), padding, config.data.total_length);
     }
     const torch::Tensor loss = config.loss.rec_w * rec + config.loss.velo_w * vel;
+    const double value = loss.item<double>();
+    if (!std::isfinite(value)) return {{"loss", value}};  // run_epochs stops the run; no step
     loss.backward();
     optimiser->step();
-    return {{"loss", loss.item<double>()}, {"rec", rec.item<double>()}, {"vel", vel.item<double>()},
-            {"frames", static_cast<double>(batch.real_frames)}};
+    return {{"loss", value}, {"rec", rec.item<double>()}, {"vel", vel.item<double>()},
+            {"frames", static_cast<double>(batch.real_frames)}, {"padded_frames", static_cast<double>(batch.padding.numel())}};
   };
   const auto validate_now = [&]() -> NamedValues {
     NamedValues metrics;
-    if (!val_dtw.empty())
-      metrics.emplace_back("val_pose_error_dtw", mean_pose_error(net, data.val, val_dtw, true, device, schedule.bf16));
-    metrics.emplace_back("val_pose_error_gt", mean_pose_error(net, data.val, {}, false, device, schedule.bf16));
+    if (!val_pipeline.empty())
+      metrics.emplace_back(pipeline_metric, mean_pose_error(net, data.val, val_pipeline, true, device, schedule.bf16));
+    if (kind != nn::EnhanceAlignment::None)
+      metrics.emplace_back("val_pose_error_gt", mean_pose_error(net, data.val, {}, false, device, schedule.bf16));
     return metrics;
   };
 
@@ -149,28 +218,45 @@ LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string
   stage1.stage = "enhance";
   stage1.end_epoch = schedule.epochs;
   stage1.batches_per_epoch = batches;
-  BatchPrefetcher ground_truth_batches(make_batches(false), batches);
-  stage1.train_batch = [&](std::int64_t epoch, std::int64_t b) { return train_batch(ground_truth_batches.get(epoch, b)); };
+  BatchPrefetcher first_stage_batches(make_batches(false), batches);
+  stage1.train_batch = [&](std::int64_t epoch, std::int64_t b) { return train_batch(first_stage_batches.get(epoch, b)); };
   if (data.val.size() > 0) stage1.validate = validate_now;
 
   LoopEnd end = LoopEnd::Finished;
   if (progress.stage == "enhance") end = run_epochs(stage1, context, progress, log);
   if (end == LoopEnd::Finished && config.finetune.epochs > 0) {
     progress.stage = "finetune";
-    const auto paths_file = run.root / "finetune_paths.safetensors";
-    auto paths = read_paths(paths_file, data.train);
-    if (!paths) {
-      if (!aligner) throw Error("finetune.alignment_model: fine-tuning needs the alignment network");
-      paths = predict_paths(aligner->net, data.train, device, schedule.bf16, dtw, "train DTW paths");
-      write_paths(paths_file, *paths, data.train, config.finetune.alignment_model);
+    if (kind == nn::EnhanceAlignment::None) {
+      train_finetune = train_identity;
+    } else {
+      const auto cells_file = run.root / "finetune_paths.safetensors";
+      auto cells = read_cells(cells_file, data.train, method);
+      if (!cells && !config.finetune.paths_file.empty()) {
+        cells = read_cells(config.finetune.paths_file, data.train, method);
+        if (cells) write_cells(cells_file, *cells, data.train, config.finetune.alignment_model, method);
+        else std::fprintf(stderr, "%s: not made for these copies by %s: computing them\n", config.finetune.paths_file.c_str(), method.c_str());
+      }
+      if (!cells) {
+        if (!aligner) throw Error("finetune.alignment_model: fine-tuning needs the alignment network");
+        cells = kind == nn::EnhanceAlignment::Dtw
+                    ? predict_paths(aligner->net, data.train, device, schedule.bf16, dtw, "train DTW paths")
+                    : cells_of(predict_best_matches(aligner->net, data.train, device, schedule.bf16, "train best matches"));
+        write_cells(cells_file, *cells, data.train, config.finetune.alignment_model, method);
+      }
+      if (kind == nn::EnhanceAlignment::Dtw) {
+        std::fprintf(stderr, "fine-tuning on the DTW paths (train TimeError %.3f frames)\n", mean_time_error(*cells, data.train));
+        train_finetune = path_alignments(*cells, data.train);
+      } else {
+        const auto matches = matches_of(*cells);
+        std::fprintf(stderr, "fine-tuning on the best matches (train TimeError %.3f frames)\n", mean_time_error(matches, data.train));
+        train_finetune = best_match_alignments(matches, data.train);
+      }
     }
-    std::fprintf(stderr, "fine-tuning on the DTW paths (train TimeError %.3f frames)\n", mean_time_error(*paths, data.train));
-    train_dtw = path_alignments(*paths, data.train);
     StageHooks stage2 = stage1;
     stage2.stage = "finetune";
     stage2.end_epoch = schedule.epochs + config.finetune.epochs;
-    BatchPrefetcher path_batches(make_batches(true), batches);
-    stage2.train_batch = [&](std::int64_t epoch, std::int64_t b) { return train_batch(path_batches.get(epoch, b)); };
+    BatchPrefetcher finetune_batches(make_batches(true), batches);
+    stage2.train_batch = [&](std::int64_t epoch, std::int64_t b) { return train_batch(finetune_batches.get(epoch, b)); };
     end = run_epochs(stage2, context, progress, log);
   }
   if (end == LoopEnd::Stopped)

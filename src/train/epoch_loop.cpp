@@ -3,8 +3,11 @@
 #include <torch/torch.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
+
+#include "dancepro/io/error.hpp"
 
 #include "dancepro/io/progress.hpp"
 
@@ -31,12 +34,38 @@ double value_of(const NamedValues& values, const std::string& name) {
   return 0.0;
 }
 
+// Values a batch reports that are counts, not losses: summed for the rates, never averaged.
+bool is_count(const std::string& name) { return name == "frames" || name == "padded_frames" || name == "seconds"; }
+
 std::string status_line(const NamedValues& sums, std::int64_t batches) {
   std::ostringstream out;
   out.precision(4);
   for (const auto& [name, value] : sums)
-    if (name != "frames" && name != "seconds") out << name << ' ' << value / std::max<std::int64_t>(1, batches) << "  ";
+    if (!is_count(name)) out << name << ' ' << value / std::max<std::int64_t>(1, batches) << "  ";
   return out.str();
+}
+
+// Where a checkpoint stands, for the message of a run that diverges.
+struct Saved {
+  bool exists = false;
+  std::int64_t epoch = 0, next_batch = 0, step = 0;
+};
+
+Saved saved_at(const TrainingProgress& p) { return {true, p.epoch, p.next_batch, p.step}; }
+
+[[noreturn]] void diverged(const std::string& stage, const std::string& name, double value,
+                           const TrainingProgress& at, const Saved& saved, const RunDirectory& run) {
+  std::ostringstream out;
+  out << "training diverged: the " << stage << " loss '" << name << "' is " << value << " at step " << at.step + 1
+      << " (epoch " << at.epoch + 1 << ", batch " << at.next_batch + 1 << "); the run stopped there. ";
+  if (saved.exists)
+    out << run.last_checkpoint().string() << " keeps the last good state (after step " << saved.step << ": "
+        << saved.epoch << " epochs and " << saved.next_batch << " batches done): continue with --resume "
+        << run.root.string() << " and a lower optimiser.lr=...";
+  else
+    out << "No checkpoint was written before it: start it again with --resume " << run.root.string()
+        << " and a lower optimiser.lr=...";
+  throw Error(out.str());
 }
 
 }  // namespace
@@ -47,6 +76,25 @@ LoopEnd run_epochs(const StageHooks& hooks, LoopContext& context, TrainingProgre
   const auto save = [&](const std::filesystem::path& path) {
     save_checkpoint(path, *context.model, *context.optimizer, progress, context.config_yaml,
                     context.generators);
+  };
+  // `last` is written as a pending checkpoint first and becomes last.ckpt once the next step's
+  // loss — the loss of exactly the state it holds — came out finite (or the stage ends), so that
+  // a run that diverges keeps a last.ckpt it can resume from with a lower learning rate: the
+  // state of the first non-finite loss never replaces it (issue 16, defect 7). A kill between
+  // the two loses at most that one step's promotion (the older last.ckpt resumes exactly too).
+  const std::filesystem::path pending = context.run.pending_checkpoint();
+  std::filesystem::remove(pending);  // a kill's leftover: its state was never checked
+  Saved saved, pending_at;
+  if (std::filesystem::exists(context.run.last_checkpoint())) saved = saved_at(progress);
+  const auto save_last = [&] {
+    save(pending);
+    pending_at = saved_at(progress);
+  };
+  const auto promote = [&] {
+    if (!pending_at.exists) return;
+    std::filesystem::rename(pending, context.run.last_checkpoint());
+    saved = pending_at;
+    pending_at = {};
   };
   const auto must_stop = [&] {
     return (schedule.time_limit_s > 0 && seconds_since(context.started) >= schedule.time_limit_s) ||
@@ -62,12 +110,23 @@ LoopEnd run_epochs(const StageHooks& hooks, LoopContext& context, TrainingProgre
     context.model->train();
     while (progress.next_batch < hooks.batches_per_epoch) {
       if (must_stop()) {
-        save(context.run.last_checkpoint());
+        save_last();
+        promote();  // the state to resume exactly from
         bar.finish();
         return LoopEnd::Stopped;
       }
       const auto batch_started = Clock::now();
       NamedValues values = hooks.train_batch(progress.epoch, progress.next_batch);
+      // A non-finite loss means the run diverged (e.g. optimiser.lr=1e10): stop at once, with a
+      // message, and never let it reach last.ckpt, the metrics or a validation (whose DTW would
+      // fail on a NaN affinity). The hooks check the loss before their optimiser step.
+      for (const auto& [name, value] : values) {
+        if (std::isfinite(value)) continue;
+        std::filesystem::remove(pending);
+        log.truncate(saved.epoch);  // the rows of epochs after the kept state go with it
+        diverged(hooks.stage, name, value, progress, saved, context.run);
+      }
+      promote();
       const double seconds = seconds_since(batch_started);
       values.emplace_back("seconds", seconds);
       add_to(progress.epoch_sums, values);
@@ -78,7 +137,7 @@ LoopEnd run_epochs(const StageHooks& hooks, LoopContext& context, TrainingProgre
       bar.advance();
       bar.set_status(status_line(progress.epoch_sums, progress.next_batch));
       if (seconds_since(last_save) >= schedule.checkpoint_every_s) {
-        save(context.run.last_checkpoint());
+        save_last();
         last_save = Clock::now();
       }
     }
@@ -88,9 +147,14 @@ LoopEnd run_epochs(const StageHooks& hooks, LoopContext& context, TrainingProgre
     MetricsRow row{hooks.stage, finished, progress.step, progress.train_seconds, {}};
     const std::int64_t batches = progress.next_batch;
     for (const auto& [name, sum] : progress.epoch_sums)
-      if (name != "frames" && name != "seconds") row.values.emplace_back("train_" + name, sum / batches);
+      if (!is_count(name)) row.values.emplace_back("train_" + name, sum / batches);
     const double epoch_seconds = value_of(progress.epoch_sums, "seconds");
-    if (epoch_seconds > 0) row.values.emplace_back("frames_per_s", value_of(progress.epoch_sums, "frames") / epoch_seconds);
+    if (epoch_seconds > 0) {
+      row.values.emplace_back("frames_per_s", value_of(progress.epoch_sums, "frames") / epoch_seconds);
+      // What the networks computed, padding included: the padded layout's rate.
+      if (const double padded = value_of(progress.epoch_sums, "padded_frames"); padded > 0)
+        row.values.emplace_back("padded_frames_per_s", padded / epoch_seconds);
+    }
 
     const bool last_of_stage = finished == hooks.end_epoch;
     const bool due = schedule.validate_every > 0 && finished % schedule.validate_every == 0;
@@ -124,9 +188,10 @@ LoopEnd run_epochs(const StageHooks& hooks, LoopContext& context, TrainingProgre
     if (best) save(context.run.best_checkpoint());
     // Without validation there is no best: the model file follows the latest epoch.
     if ((best || !hooks.validate) && context.save_model) context.save_model();
-    save(context.run.last_checkpoint());
+    save_last();
     last_save = Clock::now();
   }
+  promote();  // the end of the stage: nothing follows to check it by
   bar.finish();
   return LoopEnd::Finished;
 }

@@ -73,6 +73,11 @@ void MetricsLog::append(MetricsRow row) {
   write();
 }
 
+void MetricsLog::truncate(std::int64_t up_to_epoch) {
+  std::erase_if(rows_, [&](const MetricsRow& row) { return row.epoch > up_to_epoch; });
+  write();
+}
+
 void MetricsLog::write() const {
   std::ostringstream out;
   out << kFixedHeader;

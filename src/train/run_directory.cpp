@@ -48,13 +48,22 @@ RunStart start_run(const io::ConfigSchema& schema, const std::string& config_fil
     io::load_config(schema, start.run.config(), overrides);
     check();
     start.config_yaml = io::dump_config(schema, /*with_comments=*/false);
-    if (!overrides.empty()) io::write_file_atomically(start.run.config(), start.config_yaml);
     return start;
   }
   io::load_config(schema, config_file, overrides);
   check();
-  const std::string yaml = io::dump_config(schema, /*with_comments=*/false);
-  return {create_run_directory(run_dir, yaml), yaml, false};
+  const RunDirectory run{run_dir};
+  if (std::filesystem::exists(run.config()))  // say so now, before the data is loaded
+    throw Error(run_dir, "already holds a run; continue it with --resume " + run_dir + " or choose another --run-dir");
+  return {run, io::dump_config(schema, /*with_comments=*/false), false};
+}
+
+void prepare_run_directory(const RunDirectory& run, const std::string& config_yaml, bool resume) {
+  if (!resume) {
+    create_run_directory(run.root, config_yaml);
+    return;
+  }
+  if (read_run_config(run) != config_yaml) io::write_file_atomically(run.config(), config_yaml);
 }
 
 }  // namespace dancepro::train

@@ -52,6 +52,16 @@ double mean_time_error(std::span<const align::Path> paths, const data::TrainingS
   return mean_of(errors);
 }
 
+double mean_time_error(std::span<const std::vector<std::int64_t>> matches, const data::TrainingSet& set) {
+  if (matches.size() != static_cast<std::size_t>(set.size())) throw Error("one set of matches per validation copy");
+  std::vector<double> errors;
+  for (int e = 0; e < set.size(); ++e) {
+    const std::vector<double> predicted(matches[e].begin(), matches[e].end());
+    errors.push_back(eval::time_error(predicted, set.dances.amateurs[e].gt_index));
+  }
+  return mean_of(errors);
+}
+
 double mean_pose_error(nn::EnhanceNet& net, const data::TrainingSet& set,
                        std::span<const data::SparseAlignment> alignments, bool identity_padding,
                        const c10::Device& device, bool bf16) {
@@ -65,7 +75,7 @@ double mean_pose_error(nn::EnhanceNet& net, const data::TrainingSet& set,
     const data::CropWindow windows[] = {{0, frames}};
     const data::Batch batch = data::make_batch(
         set, examples, windows,
-        data::enhance_request(8 * ((frames - 1) / 8) + 128, net->downsampling(), identity_padding),
+        data::enhance_request(net->padding_independent_length(frames), net->downsampling(), identity_padding),
         alignments);
     torch::Tensor output;
     {

@@ -2,6 +2,7 @@
 # authors' dense constructions that the windowed ones are tested against).
 dancepro_test_suite(nn TORCH SOURCES
   network_config_test.cpp
+  ablation_variants_test.cpp
   attention_band_test.cpp
   band_attention_test.cpp
   weight_init_test.cpp

@@ -23,6 +23,8 @@ TEST(RunDirectory, ANewRunStoresItsResolvedConfig) {
   const RunStart start = start_run(s.schema(), "", root.string(), "", overrides, [] {});
   EXPECT_FALSE(start.resume);
   EXPECT_EQ(s.epochs, 3);
+  EXPECT_FALSE(std::filesystem::exists(root));  // only once the trainer has checked its inputs
+  prepare_run_directory(start.run, start.config_yaml, start.resume);
   EXPECT_EQ(read_run_config(start.run), start.config_yaml);
   EXPECT_NE(start.config_yaml.find("epochs: 3"), std::string::npos);
 }
@@ -30,8 +32,10 @@ TEST(RunDirectory, ANewRunStoresItsResolvedConfig) {
 TEST(RunDirectory, ARunIsNotStartedTwice) {
   const auto root = test::output_dir("run_twice");
   Settings s;
-  start_run(s.schema(), "", root.string(), "", {}, [] {});
+  const RunStart first = start_run(s.schema(), "", root.string(), "", {}, [] {});
+  prepare_run_directory(first.run, first.config_yaml, first.resume);
   EXPECT_THROW(start_run(s.schema(), "", root.string(), "", {}, [] {}), Error);
+  EXPECT_THROW(prepare_run_directory(first.run, first.config_yaml, false), Error);
 }
 
 TEST(RunDirectory, ResumeReadsTheRunsConfigAndKeepsNewOverrides) {
@@ -39,7 +43,8 @@ TEST(RunDirectory, ResumeReadsTheRunsConfigAndKeepsNewOverrides) {
   {
     Settings s;
     const std::vector<std::string> overrides = {"optimiser.lr=0.5"};
-    start_run(s.schema(), "", root.string(), "", overrides, [] {});
+    const RunStart start = start_run(s.schema(), "", root.string(), "", overrides, [] {});
+    prepare_run_directory(start.run, start.config_yaml, start.resume);
   }
   Settings s;
   const std::vector<std::string> more = {"training.epochs=40"};
@@ -47,6 +52,7 @@ TEST(RunDirectory, ResumeReadsTheRunsConfigAndKeepsNewOverrides) {
   EXPECT_TRUE(start.resume);
   EXPECT_EQ(s.lr, 0.5);
   EXPECT_EQ(s.epochs, 40);
+  prepare_run_directory(start.run, start.config_yaml, start.resume);
   Settings again;
   start_run(again.schema(), "", "", root.string(), {}, [] {});
   EXPECT_EQ(again.epochs, 40);  // written back

@@ -38,12 +38,15 @@ TEST(RunSetup, StartingSeedsLibTorchAndRejectsUnknownDevices) {
   ScheduleConfig s;
   s.threads = 1;
   s.seed = 11;
-  start_training(s);
+  StartReport report;
+  start_training(s, report);
   const auto a = torch::rand({4});
-  start_training(s);
+  start_training(s, report);
   EXPECT_TRUE(torch::equal(a, torch::rand({4})));
+  EXPECT_EQ(report.size(), 2u);
+  EXPECT_EQ(report[0], "training on cpu with 1 CPU thread, seed 11");
   s.device = "gpu";
-  EXPECT_THROW(start_training(s), Error);
+  EXPECT_THROW(start_training(s, report), Error);
 }
 
 TEST(RunSetup, LoadsTheSubsetAndValidationCopiesAsked) {
@@ -53,7 +56,9 @@ TEST(RunSetup, LoadsTheSubsetAndValidationCopiesAsked) {
   d.max_dances = 2;
   d.max_copies = 2;
   d.max_val_copies = 5;
-  const StageData data = load_stage_data(d, 1);
+  StartReport report;
+  const StageData data = load_stage_data(d, 1, report);
+  EXPECT_EQ(report.size(), 2u);  // train and val lines, printed only once the start has succeeded
   EXPECT_EQ(data.train.size(), 4);  // 2 dances × 2 copies
   EXPECT_EQ(data.val.size(), 5);    // 5 of the 12, spread evenly
   EXPECT_EQ(data.train.motion_features[0].size(), 100u * 126);

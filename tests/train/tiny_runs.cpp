@@ -1,5 +1,7 @@
 #include "tiny_runs.hpp"
 
+#include <fstream>
+
 #include "../data/synthetic_dances.hpp"
 #include "dancepro/data/cache.hpp"
 #include "dancepro/train/metrics_log.hpp"
@@ -8,11 +10,22 @@ namespace dancepro::train::tiny {
 
 std::filesystem::path write_cache(const std::filesystem::path& dir, int dances, int frames, int copies,
                                   std::uint32_t seed) {
+  return write_cache(dir, std::vector<int>(dances, frames), copies, seed);
+}
+
+std::filesystem::path write_cache(const std::filesystem::path& dir, const std::vector<int>& lengths, int copies,
+                                  std::uint32_t seed) {
   const auto path = dir / "tiny.safetensors";
   data::CacheOptions options;
   options.direction_bits = 16;
   options.amateurs = data::AmateurStorage::Recipes;
-  data::write_cache(path, data::synthetic::dance_set(std::vector<int>(dances, frames), copies, seed), options);
+  data::write_cache(path, data::synthetic::dance_set(lengths, copies, seed), options);
+  return path;
+}
+
+std::filesystem::path write_config(const std::filesystem::path& dir, const io::ConfigSchema& schema) {
+  const auto path = dir / "config.yaml";
+  std::ofstream(path) << io::dump_config(schema, /*with_comments=*/false);
   return path;
 }
 

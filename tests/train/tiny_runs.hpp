@@ -14,6 +14,12 @@ namespace dancepro::train::tiny {
 // A cache of `dances` made-up dances of `frames` frames with `copies` copies each (recipes).
 std::filesystem::path write_cache(const std::filesystem::path& dir, int dances, int frames, int copies,
                                   std::uint32_t seed);
+// The same with one length per dance.
+std::filesystem::path write_cache(const std::filesystem::path& dir, const std::vector<int>& lengths, int copies,
+                                  std::uint32_t seed);
+
+// `schema`'s config as a YAML file in `dir` (what --config reads), for the tool tests.
+std::filesystem::path write_config(const std::filesystem::path& dir, const io::ConfigSchema& schema);
 
 // The alignment / enhancement configs of a tiny run on `cache` (also its validation set): one
 // thread, no dropout, T̄ = 128, batches of 2, lr 2e-3 (5e-3 for the enhancement), no validation

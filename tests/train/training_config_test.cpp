@@ -50,7 +50,7 @@ TEST(TrainingConfig, ABadValueIsReportedWithItsPath) {
   AlignTrainingConfig c;
   const std::vector<std::string> zero_batch = {"training.batch_size=0"};
   io::load_config(align_training_schema(c), {}, zero_batch);
-  EXPECT_EQ(message_of([&] { validate(c); }), "training.batch_size: must be at least 1");
+  EXPECT_EQ(message_of([&] { validate(c); }), "training.batch_size: must be in [1, 65536], got 0");
   EnhanceTrainingConfig e;
   const std::vector<std::string> odd = {"data.total_length=1001"};
   io::load_config(enhance_training_schema(e), {}, odd);
@@ -61,6 +61,32 @@ TEST(TrainingConfig, ABadValueIsReportedWithItsPath) {
   AlignTrainingConfig m;
   io::load_config(align_training_schema(m), {}, model);
   EXPECT_NE(message_of([&] { validate(m); }).find("model.transformer.heads"), std::string::npos);
+}
+
+TEST(TrainingConfig, OutOfRangeValuesSayTheirRange) {
+  const auto message = [](const std::vector<std::string>& overrides) {
+    AlignTrainingConfig c;
+    io::load_config(align_training_schema(c), {}, overrides);
+    return message_of([&] { validate(c); });
+  };
+  EXPECT_EQ(message({"training.epochs=0"}), "training.epochs: must be in [1, 1000000], got 0");
+  EXPECT_EQ(message({"training.epochs=2000000000"}), "training.epochs: must be in [1, 1000000], got 2000000000");
+  EXPECT_EQ(message({"data.total_length=40"}), "data.total_length: must be in [56, 65536], got 40");
+  EXPECT_EQ(message({"training.threads=-1"}), "training.threads: must be in [0, 4096], got -1");
+  EXPECT_EQ(message({"optimiser.lr=.nan"}), "optimiser.lr: must be a positive finite number, got nan");
+  EXPECT_EQ(message({"data.bucket_pool=0"}), "data.bucket_pool: must be in [1, 1000000], got 0");
+  EnhanceTrainingConfig e;
+  const std::vector<std::string> nothing = {"training.epochs=0", "finetune.epochs=0"};
+  io::load_config(enhance_training_schema(e), {}, nothing);
+  EXPECT_NE(message_of([&] { validate(e); }).find("must be at least 1 (0 trains nothing"), std::string::npos);
+}
+
+TEST(TrainingConfig, TheKindOfARunsConfigIsRecognised) {
+  AlignTrainingConfig a;
+  EnhanceTrainingConfig e;
+  EXPECT_EQ(training_kind_of_run_config(write("kind_align", io::dump_config(align_training_schema(a), false))), "align");
+  EXPECT_EQ(training_kind_of_run_config(write("kind_enhance", io::dump_config(enhance_training_schema(e), false))), "enhance");
+  EXPECT_EQ(training_kind_of_run_config(write("kind_neither", "colour: blue\n")), "");
 }
 
 TEST(TrainingConfig, TheDumpedReferenceReadsBackAsTheSameConfig) {

@@ -44,6 +44,13 @@ SparseAlignment gt_alignment(std::span<const double> gt_index);
 // path cells of a column. Checks the path (align::check_path).
 SparseAlignment path_alignment(const align::Path& path, int frames);
 
+// W/O DTW (the paper's Table 2): column j holds 1 at row rows[j], the music frame's best match.
+// One row per column, each in [0, frames) (dancepro::Error otherwise).
+SparseAlignment best_match_alignment(std::span<const std::int64_t> rows, int frames);
+
+// W/O Alignment: the identity, music frame j matched to amateur frame j.
+SparseAlignment identity_alignment(int frames);
+
 // The window's block of W with the window's own indices. Entries of the window's columns whose
 // row lies outside it are moved to the nearest row inside (the first or last frame of the
 // window), so every column still sums to 1: at a crop's edges the music is matched to the

@@ -8,7 +8,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <torch/types.h>
@@ -24,6 +26,29 @@ namespace dancepro::data {
 std::vector<std::vector<int>> epoch_batches(std::uint64_t seed, std::int64_t epoch, int examples,
                                             int batch_size);
 
+// How an epoch's batches are formed and padded (the training configs' data.layout).
+enum class BatchLayout {
+  // The authors': epoch_batches, every batch padded to T̄ = total_length (3,000). An AIST++
+  // train dance has 855 frames on average, so about 70 % of each step is padding.
+  Padded,
+  // Every example once per epoch as well, and as many batches, but of similar lengths: the
+  // permutation of epoch_batches is cut into pools of `pool_batches` batches, each pool is
+  // sorted by length (stably, so equal lengths keep the random order) and cut into batches, and
+  // the batches are shuffled (seed, epoch). Each batch is padded only to what its longest pair
+  // needs for padding-independent outputs (the stage's `needed_length`, at most total_length).
+  // Pools keep the composition of a batch random from epoch to epoch; one pool per epoch would
+  // put the four copies of a dance (of equal length) into one batch every time.
+  Bucketed,
+};
+
+// "padded" or "bucketed"; throws dancepro::Error naming `key` otherwise.
+BatchLayout parse_batch_layout(const std::string& name, const std::string& key = "data.layout");
+
+// Bucketed epochs (see BatchLayout::Bucketed): `lengths[e]` is example e's window length.
+std::vector<std::vector<int>> bucketed_epoch_batches(std::uint64_t seed, std::int64_t epoch,
+                                                     std::span<const int> lengths, int batch_size,
+                                                     int pool_batches);
+
 // The window of example `example` (of `frames` frames) in epoch `epoch`: the whole pair when it
 // fits in `total_length`, else `total_length` frames from an offset drawn uniformly from (seed,
 // epoch, example) — or from 0 when `random` is false (validation, and the authors' README
@@ -31,14 +56,32 @@ std::vector<std::vector<int>> epoch_batches(std::uint64_t seed, std::int64_t epo
 CropWindow crop_window(int frames, int total_length, bool random, std::uint64_t seed,
                        std::int64_t epoch, int example);
 
-// Batch `index` of epoch `epoch` for a set: its examples (epoch_batches) and their windows
-// (crop_window with `total_length` and `random_crop`).
+// How the batches of a stage are planned (the data.* and training.batch_size keys).
+struct BatchingOptions {
+  int batch_size = 64;
+  int total_length = 3000;  // the authors' T̄: every batch's length (Padded), the longest (Bucketed)
+  bool random_crop = true;  // crop_window's `random`
+  BatchLayout layout = BatchLayout::Padded;
+  int pool_batches = 16;    // Bucketed: batches per sorted pool
+};
+
+// Batch `index` of epoch `epoch` for a set: its examples, their windows (crop_window with
+// total_length and random_crop) and the T̄ it is padded to: total_length in the padded layout;
+// in the bucketed one needed_length(longest window) — the shortest padded length at which the
+// stage's network gives the same real outputs as at any longer one (nn's
+// padding_independent_length) — rounded up to a multiple of `multiple` and capped at
+// total_length (a crop of total_length frames then gets exactly the authors' T̄).
 struct BatchPlan {
   std::vector<int> examples;
   std::vector<CropWindow> windows;
+  int padded_length = 0;
 };
 BatchPlan plan_batch(const TrainingSet& set, std::uint64_t seed, std::int64_t epoch, std::int64_t index,
-                     int batch_size, int total_length, bool random_crop);
+                     const BatchingOptions& options, const std::function<int(int)>& needed_length,
+                     int multiple = 8);
+
+// Batches per epoch: ⌈examples / batch_size⌉ in either layout.
+std::int64_t batches_per_epoch(int examples, int batch_size);
 
 struct BatchRequest {
   int total_length = 3000;  // T̄; a multiple of `latent_factor` when `enhance` is set

@@ -28,6 +28,10 @@ class AlignNetImpl : public torch::nn::Module {
   AlignLatents forward(const torch::Tensor& motion_features, const torch::Tensor& music_features,
                        const torch::Tensor& padding);
 
+  // The shortest T̄ from which on the real outputs of a `frames`-frame pair no longer depend on
+  // T̄: frames + the towers' right reach (Encoder::right_reach; T + 48 for the authors' convs).
+  int padding_independent_length(int frames) const;
+
   Encoder motion_enc{nullptr};
   Encoder music_enc{nullptr};
 };

@@ -54,7 +54,9 @@ enum class PaddedOutput {
 
 class EncoderImpl : public torch::nn::Module {
  public:
-  // `use_convs` false: a per-frame Linear(in → d) + the conv activation instead of the convs.
+  // `use_convs` false: a per-frame Linear(in → d) + the conv activation instead of the convs,
+  // then the mean over each run of downsampling() frames (none for the stride-1 alignment
+  // encoders), so that the latent frame rate is the convs' either way.
   EncoderImpl(const ConvStackConfig& convs, const TransformerConfig& transformer,
               const AttentionConfig& attention, bool use_convs, bool use_transformer,
               PaddedOutput padded_output);
@@ -67,6 +69,11 @@ class EncoderImpl : public torch::nn::Module {
   torch::Tensor latent_padding(const torch::Tensor& padding) const;
   // Input frames per latent frame (1 for the alignment encoders, 8 for DanceEnc).
   int downsampling() const;
+  // How far past F·n latent frame n reads its input (F = downsampling()): the right reflection
+  // padding of every conv level in input frames, Σ_l ⌊k/2⌋·Π_{m<l} s_m (112 for DanceEnc, 48
+  // for the alignment encoders, DESIGN §5.4), or F − 1 without convs. The transformer masks
+  // padded keys, so nothing else reaches into the padding.
+  int right_reach() const { return reach_; }
   // Input channels and output channels d.
   int in_channels() const { return in_channels_; }
   int width() const { return width_; }
@@ -78,7 +85,8 @@ class EncoderImpl : public torch::nn::Module {
   TransformerStack transformer{nullptr};    // present when use_transformer
 
  private:
-  std::vector<int> strides_;  // of the convs that ran (none without convs)
+  std::vector<int> strides_;  // the conv levels' (also without convs: the pooling's factors)
+  int reach_ = 0;
   AttentionBand band_;
   int in_channels_, width_;
   bool leaky_;

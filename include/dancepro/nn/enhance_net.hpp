@@ -56,6 +56,12 @@ class EnhanceNetImpl : public torch::nn::Module {
   // DanceEnc's strides, for pool_alignment.
   const std::vector<int>& strides() const { return strides_; }
   int downsampling() const { return dance_enc->downsampling(); }
+  // The shortest T̄ (a multiple of downsampling() F) from which on the real outputs of a
+  // `frames`-frame pair no longer depend on T̄ (DESIGN §5.4): the last real output frame reads
+  // up to the next latent frame N = ⌊(T−1)/F⌋ + 1 through the upsamplings, and that latent frame
+  // reads its input up to F·N + DanceEnc's right reach, which must stay inside T̄ — for the
+  // authors' network 8⌊(T−1)/8⌋ + 121, i.e. 8⌊(T−1)/8⌋ + 128.
+  int padding_independent_length(int frames) const;
 
   Encoder dance_enc{nullptr};
   Decoder decoder{nullptr};

@@ -61,6 +61,15 @@ struct DecoderConfig {
   std::vector<int> scales{2, 2, 2};      // their product must equal the encoder's downsampling
 };
 
+// Which alignment the enhancement network is trained and run with (`model.alignment`; the
+// paper's Table 2). The full model warps by the alignment network's DTW path.
+enum class EnhanceAlignment {
+  Dtw,        // "dtw": the DTW path (fine-tuning and the pipeline), the ground truth before it
+  BestMatch,  // "best_match", the paper's W/O DTW: per music frame the amateur frame of least
+              // affinity distance (align::best_row_per_column), no path
+  None,       // "none", the paper's W/O Alignment: the identity, in training and at inference
+};
+
 // The enhancement network (DESIGN §5.4 "Enhancement network"): DanceEnc (strided convs →
 // transformer at latent resolution), the warp by the pooled alignment matrix, the decoder.
 struct EnhanceNetConfig {
@@ -68,7 +77,17 @@ struct EnhanceNetConfig {
   TransformerConfig transformer{2, 4, 256, 0.1};
   AttentionConfig attention;
   DecoderConfig decoder;
+  // The paper's DanceEnc ablations (Table 2), as the alignment network's switches: without
+  // convs ("Transformer only"), a per-frame Linear(in → d) + the conv activation, then an
+  // average over each run of downsampling() frames (so the latent rate, the warp and the decoder
+  // stay as they are); without transformer ("ConvNet only"), the convs alone.
+  bool use_convs = true;
+  bool use_transformer = true;
+  std::string alignment = "dtw";  // dtw | best_match | none (EnhanceAlignment)
 };
+
+// config.alignment as the enum (validate() has checked the name).
+EnhanceAlignment enhance_alignment(const EnhanceNetConfig& config);
 
 // Schemas whose targets are the members of `config` (which must outlive the schema); the
 // members' current values are the defaults that dump_config prints.

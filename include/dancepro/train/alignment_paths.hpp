@@ -9,6 +9,7 @@
 // batch of one gives.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -41,5 +42,19 @@ std::vector<align::Path> predict_paths(nn::AlignNet& net, const data::TrainingSe
 // The enhancement stage's alignment of each copy of `set` from its path (data::path_alignment).
 std::vector<data::SparseAlignment> path_alignments(std::span<const align::Path> paths,
                                                    const data::TrainingSet& set);
+
+// The paper's W/O DTW (Table 2): per music frame j of a copy, the amateur frame of least
+// normalised affinity distance in the same L × L block that DTW takes
+// (align::best_row_per_column) — no monotonicity, no continuity. One entry per music frame.
+using BestMatches = std::vector<std::int64_t>;
+std::vector<BestMatches> predict_best_matches(nn::AlignNet& net, const data::TrainingSet& set,
+                                              const c10::Device& device, bool bf16, const std::string& label);
+
+// The enhancement stage's alignment from best matches (data::best_match_alignment).
+std::vector<data::SparseAlignment> best_match_alignments(std::span<const BestMatches> matches,
+                                                         const data::TrainingSet& set);
+
+// The paper's W/O Alignment: every copy's identity (data::identity_alignment).
+std::vector<data::SparseAlignment> identity_alignments(const data::TrainingSet& set);
 
 }  // namespace dancepro::train

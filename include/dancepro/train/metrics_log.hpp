@@ -32,6 +32,9 @@ class MetricsLog {
   void resume(std::int64_t up_to_epoch);
   // Appends a row and rewrites the file.
   void append(MetricsRow row);
+  // Keeps the rows up to and including epoch `up_to_epoch` and rewrites the file (a run that
+  // diverged goes back to its last good checkpoint).
+  void truncate(std::int64_t up_to_epoch);
 
   const std::vector<MetricsRow>& rows() const { return rows_; }
   const std::filesystem::path& path() const { return path_; }

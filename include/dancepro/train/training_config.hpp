@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 #include "dancepro/io/config.hpp"
@@ -17,6 +18,11 @@ struct DataConfig {
   std::string val = ".device/cache/val.safetensors";      // validation cache
   int total_length = 3000;  // T̄: training pairs are padded or cropped to this many frames
   bool random_crop = true;  // a longer pair is cropped at a random offset (else at its start)
+  // padded: the authors' batches, every one padded to total_length; bucketed: the same epochs
+  // in batches of similar lengths, each padded only as far as its longest pair needs — the loss
+  // is still the authors' loss at total_length (data/batch.hpp, train/layout_losses.hpp).
+  std::string layout = "bucketed";
+  int bucket_pool = 16;     // bucketed: batches per length-sorted pool
   int max_dances = 0;       // train on at most this many professional dances, spread evenly (0: all)
   int max_copies = 0;       // and at most this many amateur copies of each (0: all)
   int max_val_copies = 0;   // validate on at most this many val copies, spread evenly (0: all)
@@ -42,6 +48,10 @@ struct ScheduleConfig {
   std::string device = "cpu";  // cpu | cuda | cuda:N
   int threads = 0;             // LibTorch intra-op threads (0: all cores)
   bool bf16 = true;            // bf16 autocast of the forward pass on CUDA (never on the CPU)
+  // A model file of this tool's network (a run's model.safetensors or an export-model file)
+  // whose weights start a new run instead of the random init: continuing on a fresh machine
+  // where a checkpoint cannot travel (Adam starts afresh). Not used when resuming a checkpoint.
+  std::string init_model;
 };
 
 // DESIGN §5.6 "Alignment loss": corr_w · triplet(margin, ε).
@@ -63,6 +73,10 @@ struct FinetuneConfig {
   int epochs = 100;               // 0: no fine-tuning
   std::string alignment_model;    // the alignment network (train-align's model.safetensors)
   std::string dtw = "auto";       // auto | cpu | cuda: where the DTW paths are computed
+  // Another run's finetune_paths.safetensors of the same alignment network, used instead of
+  // computing the train copies' paths again when it holds this set's copies and method (the
+  // ablations share the full model's paths).
+  std::string paths_file;
 };
 
 struct AlignTrainingConfig {
@@ -86,12 +100,17 @@ struct EnhanceTrainingConfig {
   FinetuneConfig finetune;
 };
 
+// Which training tool's config a run directory's config.yaml holds: "align", "enhance", or ""
+// when it is neither (it loads with one schema, not the other), for --resume to name a mismatch.
+std::string training_kind_of_run_config(const std::filesystem::path& config_yaml);
+
 // The schemas (targets are `config`'s members, which must outlive the schema).
 io::ConfigSchema align_training_schema(AlignTrainingConfig& config);
 io::ConfigSchema enhance_training_schema(EnhanceTrainingConfig& config);
 
-// Throw dancepro::Error naming the offending key (e.g. "training.batch_size: must be at least
-// 1") for values no run can use; the model part is checked by nn::validate.
+// Throw dancepro::Error naming the offending key and the range it must lie in (e.g.
+// "training.batch_size: must be in [1, 65536], got 0") for values no run can use; the model part
+// is checked by nn::validate.
 void validate(const AlignTrainingConfig& config);
 void validate(const EnhanceTrainingConfig& config);
 

@@ -14,16 +14,31 @@
 #include <vector>
 
 #include "dancepro/io/config.hpp"
+#include "dancepro/io/error.hpp"
 #include "dancepro/io/tool.hpp"
 #include "dancepro/train/epoch_loop.hpp"
 #include "dancepro/train/run_directory.hpp"
+#include "dancepro/train/training_config.hpp"
 
 namespace dancepro::train {
 
 inline constexpr int kExitStopped = 75;  // sysexits' EX_TEMPFAIL: try again (--resume)
 
+// Throws dancepro::Error when `resume_dir` holds the other training tool's run.
+inline void check_run_kind(const std::string& resume_dir, const std::string& kind) {
+  const RunDirectory run{resume_dir};
+  if (!std::filesystem::is_regular_file(run.config())) return;  // start_run says what is missing
+  const std::string found = training_kind_of_run_config(run.config());
+  if (found.empty() || found == kind) return;
+  throw Error(resume_dir, "is a train-" + found + " run, not a train-" + kind + " one (its config.yaml has the " +
+                              (found == "align" ? "alignment" : "enhancement") + " network's keys): continue it with train-" +
+                              found + " --resume " + resume_dir);
+}
+
+// `kind` is the tool's stage ("align" or "enhance"): --resume of the other tool's run names the
+// mismatch instead of failing on the first key its config does not know.
 template <class Config>
-int run_training_tool(int argc, char** argv, const std::string& description,
+int run_training_tool(int argc, char** argv, const std::string& kind, const std::string& description,
                       io::ConfigSchema (*schema_of)(Config&), void (*check)(const Config&),
                       LoopEnd (*train)(const Config&, const std::string&, const RunDirectory&, bool)) {
   CLI::App app{description + "\nA run directory keeps config.yaml, metrics.csv, last/best checkpoints and "
@@ -48,6 +63,7 @@ int run_training_tool(int argc, char** argv, const std::string& description,
       std::cout << io::dump_config(schema);
       return 0;
     }
+    if (!resume_dir.empty()) check_run_kind(resume_dir, kind);
     if (!device.empty()) overrides.push_back("training.device=" + device);
     if (threads >= 0) overrides.push_back("training.threads=" + std::to_string(threads));
     const RunStart start = start_run(schema, config_file, run_dir, resume_dir, overrides, [&] { check(config); });

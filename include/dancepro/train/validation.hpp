@@ -8,7 +8,9 @@
 // frames and joints per copy, then over copies.
 #pragma once
 
+#include <cstdint>
 #include <span>
+#include <vector>
 
 #include <c10/core/Device.h>
 
@@ -20,10 +22,12 @@ namespace dancepro::train {
 
 // Mean over copies of eval::time_error(mean matched amateur frame per music frame, gt_index).
 double mean_time_error(std::span<const align::Path> paths, const data::TrainingSet& set);
+// The same for one matched amateur frame per music frame (W/O DTW's best matches).
+double mean_time_error(std::span<const std::vector<std::int64_t>> matches, const data::TrainingSet& set);
 
 // Runs `net` (eval mode, no gradients; its mode is restored) on every copy alone, padded to
-// T̄ = 8⌊(L−1)/8⌋ + 128 frames (real outputs are independent of the padding from 8⌊(L−1)/8⌋ + 121
-// on, DESIGN §5.4), with each copy's alignment (`alignments` indexed like the set; empty = the
+// its padding-independent length (8⌊(L−1)/8⌋ + 128 frames for the authors' network, DESIGN
+// §5.4), with each copy's alignment (`alignments` indexed like the set; empty = the
 // ground truth) pooled as the network takes it, and returns the mean PoseError of the output.
 double mean_pose_error(nn::EnhanceNet& net, const data::TrainingSet& set,
                        std::span<const data::SparseAlignment> alignments, bool identity_padding,

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <torch/version.h>
 
@@ -152,35 +153,47 @@ void bench_layout(const Settings& s, const c10::Device& device) {
   const std::int64_t batches = data::batches_per_epoch(set.size(), s.batch);
   const int sample = static_cast<int>(std::min<std::int64_t>(s.sample, batches));
   const bool bf16 = s.precision == "bf16";
-  const auto report_rates = [&](const char* what, std::vector<double> rates, double real, double padded) {
+  // Wall time, and the process's CPU time: on a shared machine the CPU rate is the stable one.
+  const auto cpu_seconds = [] {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  };
+  const auto report_rates = [&](const char* what, std::vector<double> rates, std::vector<double> cpu_rates, double real,
+                                double padded) {
     std::sort(rates.begin(), rates.end());
+    std::sort(cpu_rates.begin(), cpu_rates.end());
     std::printf("%-10s %s layout, %d of %lld batches of %d, T̄ %d: real frames/s min %.0f median %.0f max %.0f; "
-                "%.0f real of %.0f computed frames (%.1f %% padding)\n",
+                "per CPU-second min %.0f median %.0f max %.0f; %.0f real of %.0f computed frames (%.1f %% padding)\n",
                 what, s.layout.c_str(), sample, static_cast<long long>(batches), s.batch, s.frames, rates.front(),
-                rates[rates.size() / 2], rates.back(), real, padded, 100.0 * (1.0 - real / padded));
+                rates[rates.size() / 2], rates.back(), cpu_rates.front(), cpu_rates[cpu_rates.size() / 2],
+                cpu_rates.back(), real, padded, 100.0 * (1.0 - real / padded));
   };
   const auto run = [&](const char* what, auto&& needed, int multiple, auto&& step) {
     std::vector<data::BatchPlan> plans;
     for (int k = 0; k < sample; ++k)
       plans.push_back(data::plan_batch(set, 0, 0, k * batches / sample, options, needed, multiple));
-    std::vector<double> rates;
+    std::vector<double> rates, cpu_rates;
     double real = 0, padded = 0;
     step(plans.front());  // warm-up
     synchronise(device);
     for (int r = 0; r < s.reps; ++r) {
-      double seconds = 0;
+      double seconds = 0, cpu = 0;
       real = padded = 0;
       for (const auto& plan : plans) {
         const auto t0 = Clock::now();
+        const double c0 = cpu_seconds();
         const auto [r_frames, p_frames] = step(plan);
         synchronise(device);
         seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+        cpu += cpu_seconds() - c0;
         real += r_frames;
         padded += p_frames;
       }
       rates.push_back(real / seconds);
+      cpu_rates.push_back(real / cpu);
     }
-    report_rates(what, rates, real, padded);
+    report_rates(what, rates, cpu_rates, real, padded);
   };
   if (s.stage != "enhance") {
     torch::manual_seed(0);

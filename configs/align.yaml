@@ -1,6 +1,8 @@
 # Alignment stage (DESIGN §5.4, §5.6), as `train-align --dump-config` prints it: the authors' network
 # (model: nn::align_net_schema) and schedule (loss, data, optimiser, training: train::align_training_schema).
 # Override any key on the command line: train-align --config configs/align.yaml --run-dir DIR key=value ...
+# Batches: data.layout bucketed (the same epochs and loss, a third of the padded frames; docs/training.md §6);
+# data.layout=padded is the authors' layout.
 model:
   motion_enc:
     # input channels (126 motion features); must match the features
@@ -70,6 +72,10 @@ data:
   total_length: 3000
   # crop longer pairs at a random offset per epoch (false: keep their start)
   random_crop: true
+  # bucketed: batches of similar lengths, each padded only as far as it needs, the loss still the authors' at total_length; padded: the authors' batches, all padded to total_length (bucketed|padded)
+  layout: bucketed
+  # bucketed: batches per pool of shuffled pairs that is sorted by length
+  bucket_pool: 16
   # train on at most this many professional dances, spread evenly (0: all)
   max_dances: 0
   # amateur copies per professional dance (0: all, the authors: 4)
@@ -108,3 +114,5 @@ training:
   threads: 0
   # bf16 autocast of the forward pass on CUDA
   bf16: true
+  # a model file of this network whose weights start a new run ("": random init)
+  init_model: ""

@@ -1,6 +1,8 @@
 # Enhancement stage (DESIGN §5.4, §5.6), as `train-enhance --dump-config` prints it: the authors' network
 # (model: nn::enhance_net_schema) and schedule — 100 epochs on the ground truth, then 100 on the
 # alignment network's DTW paths (finetune.*: set finetune.alignment_model to train-align's model).
+# Batches: data.layout bucketed (the same epochs and loss, a third of the padded frames; docs/training.md §6);
+# data.layout=padded is the authors' layout. Ablations (Table 2): model.alignment, model.use_convs, model.use_transformer.
 model:
   dance_enc:
     # input channels (60 bone-direction channels); must match the features
@@ -40,6 +42,12 @@ model:
     widths: [128, 64, 60]
     # linear upsampling factor before each decoder layer
     scales: [2, 2, 2]
+  # false: a per-frame Linear and frame averaging replace DanceEnc's convs (the paper's Transformer-only DanceEnc)
+  use_convs: true
+  # false: DanceEnc's convs alone (the paper's ConvNet-only DanceEnc)
+  use_transformer: true
+  # the warp it is trained and run with: dtw (the paper's model), best_match (W/O DTW) or none (W/O Alignment: the identity) (dtw|best_match|none)
+  alignment: dtw
 loss:
   # weight of the L1 loss on directions
   rec_w: 1.0
@@ -54,6 +62,10 @@ data:
   total_length: 3000
   # crop longer pairs at a random offset per epoch (false: keep their start)
   random_crop: true
+  # bucketed: batches of similar lengths, each padded only as far as it needs, the loss still the authors' at total_length; padded: the authors' batches, all padded to total_length (bucketed|padded)
+  layout: bucketed
+  # bucketed: batches per pool of shuffled pairs that is sorted by length
+  bucket_pool: 16
   # train on at most this many professional dances, spread evenly (0: all)
   max_dances: 0
   # amateur copies per professional dance (0: all, the authors: 4)
@@ -92,6 +104,8 @@ training:
   threads: 0
   # bf16 autocast of the forward pass on CUDA
   bf16: true
+  # a model file of this network whose weights start a new run ("": random init)
+  init_model: ""
 finetune:
   # epochs on the alignment network's DTW paths after training.epochs (0: none)
   epochs: 100
@@ -99,3 +113,5 @@ finetune:
   alignment_model: ""
   # where the DTW paths are computed (auto|cpu|cuda)
   dtw: auto
+  # another run's finetune_paths.safetensors (same alignment network) to reuse when it holds these copies and this method ("": compute them)
+  paths_file: ""

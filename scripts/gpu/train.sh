@@ -31,7 +31,7 @@
 # 560) is this whole command, build included; every step after the build is fitted to what is
 # left, so the call ends cleanly inside the device tool's 600 s. Runs live in .device/runs/; a
 # call on a machine still warm from the last one continues them (--resume). Extra key=value
-# arguments go to the main run (e.g. optimiser.lr=1e-4 for the authors' rate).
+# arguments go to the main run and the ablations (e.g. optimiser.lr=1e-4 for the authors' rate).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 started=$SECONDS
@@ -40,7 +40,7 @@ budget=${2:-560}
 shift $(( $# >= 2 ? 2 : $# ))
 margin=45            # the last validation, export, packing, the copy to $OUT
 out=${OUT:-.device/out}
-bin=build/cuda/bin
+bin=${BIN:-build/cuda/bin}  # BIN=build/release/bin DEVICE=cpu THREADS=1: a dry run here, no CUDA build
 elapsed() { echo $(( SECONDS - started )); }
 left() { echo $(( budget - (SECONDS - started) - margin )); }
 log() { echo "train.sh $what [$(elapsed) s]: $*"; }
@@ -55,7 +55,11 @@ esac
 # The build: only the tools this call runs, and what they link (DESIGN §8: ≈ 30 s per
 # translation unit that includes torch, spread over the cores).
 build_started=$SECONDS
-scripts/build-cuda.sh "${targets[@]}"
+if [[ -n ${BIN:-} ]]; then
+  source scripts/gpu/unpack.sh  # the caches; the tools are BIN's
+else
+  scripts/build-cuda.sh "${targets[@]}"
+fi
 log "built ${targets[*]} in $(( SECONDS - build_started )) s"
 nvidia-smi --query-gpu=name,memory.total --format=csv,noheader || true
 
@@ -80,7 +84,7 @@ if [[ $what != align && ! -f $aligner ]]; then
   exit 2
 fi
 mkdir -p .device/runs "$out"
-common=(training.device=cuda training.threads=16)
+common=("training.device=${DEVICE:-cuda}" "training.threads=${THREADS:-16}")  # DEVICE=cpu THREADS=1: a dry run here
 
 # Runs `train-TOOL` on RUN_DIR for at most LIMIT_S seconds: a new run from CONFIG, or --resume
 # when RUN_DIR holds one. Exit 0 (schedule done) and 75 (stopped at the limit) are success.
@@ -181,7 +185,9 @@ ablations() {
   else
     # Seconds per epoch: the main run's, or a guess of 3 s before any run has measured one.
     epoch_s=3
-    [[ -f .device/runs/enhance/metrics.csv ]] && epoch_s=$(last_row .device/runs/enhance | awk '{ printf "%d", ($2 / $1) + 1 }')
+    if [[ -f .device/runs/enhance/metrics.csv ]]; then
+      epoch_s=$(last_row .device/runs/enhance | awk '{ printf "%d", $1 > 0 ? $2 / $1 + 1 : 3 }')
+    fi
     # Five variants, two stages each, plus ≈ 40 s per variant to load, compute paths, validate.
     epochs=$(( (available - 5 * 40) / (5 * 2 * epoch_s) ))
   fi
@@ -207,7 +213,7 @@ ablations() {
     [[ $variant != wo_alignment && $variant != wo_dtw && -f .device/runs/enhance/finetune_paths.safetensors ]] &&
       extra+=(finetune.paths_file=.device/runs/enhance/finetune_paths.safetensors)
     # shellcheck disable=SC2086
-    train enhance "$dir/$variant" configs/enhance.yaml "$per" ${switches[$variant]} "${extra[@]}" \
+    train enhance "$dir/$variant" configs/enhance.yaml "$per" "$@" ${switches[$variant]} "${extra[@]}" \
       "training.epochs=$epochs" "finetune.epochs=$epochs" "training.validate_every=$epochs" 2>&1 |
       tee "$dir/$variant.log" || log "$variant failed; the others go on"
     if [[ -f $dir/$variant/model.safetensors ]]; then
@@ -228,10 +234,10 @@ ablations() {
 if [[ $what == enhance ]]; then
   main_enhancement "$@" || status=$?
   if (( status == 0 )) && [[ ${ABLATIONS:-1} != 0 ]] && (( $(left) >= ${ABLATION_MIN_S:-150} )); then
-    ablations || status=$?
+    ablations "$@" || status=$?
   fi
 else
-  ablations || status=$?
+  ablations "$@" || status=$?
 fi
 log "done, exit $status"
 exit "$status"

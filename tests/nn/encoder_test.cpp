@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "authors_reference.hpp"
 #include "dancepro/io/error.hpp"
 
@@ -59,11 +61,27 @@ TEST(Encoder, ZeroedOutputIsZeroOnPaddedFramesOnly) {
 }
 
 TEST(Encoder, WithoutConvsUsesAPerFrameLinear) {
-  Encoder encoder(small_convs(), kSmallTransformer, AttentionConfig{}, /*use_convs=*/false, true,
+  Encoder encoder(small_convs({1, 1, 1}), kSmallTransformer, AttentionConfig{}, /*use_convs=*/false, true,
                   PaddedOutput::Zeroed);
   EXPECT_EQ(encoder->downsampling(), 1);
   EXPECT_EQ(testing::parameter_count(*encoder, "linear."), 12 * 16 + 16);
   EXPECT_EQ(encoder(torch::randn({2, 12, 50}), torch::Tensor()).sizes(), (std::vector<std::int64_t>{2, 16, 50}));
+}
+
+// Without convs a strided stack keeps its latent rate: the per-frame Linear is averaged over
+// each run of Π strides frames (the Transformer-only DanceEnc of the paper's Table 2).
+TEST(Encoder, WithoutConvsAStridedStackAveragesFrames) {
+  Encoder encoder(small_convs(), kSmallTransformer, AttentionConfig{}, /*use_convs=*/false, /*use_transformer=*/false,
+                  PaddedOutput::Kept);
+  EXPECT_EQ(encoder->downsampling(), 8);
+  EXPECT_EQ(encoder->right_reach(), 7);
+  const torch::Tensor x = torch::randn({1, 12, 48});
+  const torch::Tensor latent = encoder(x, torch::Tensor());
+  ASSERT_EQ(latent.sizes(), (std::vector<std::int64_t>{1, 16, 6}));
+  const torch::Tensor per_frame = torch::relu(encoder->linear(x.transpose(1, 2))).transpose(1, 2);  // [1, 16, 48]
+  // A mean of 8 values of magnitude ≤ max|per_frame|: float32 rounding below 8 ε of it.
+  const double tolerance = 8 * std::numeric_limits<float>::epsilon() * per_frame.abs().max().item<double>();
+  EXPECT_LE((latent[0].select(1, 2) - per_frame[0].narrow(1, 16, 8).mean(1)).abs().max().item<double>(), tolerance);
 }
 
 TEST(Encoder, RejectsALengthThatIsNotAMultipleOfTheDownsampling) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <cmath>
+
 #include "dancepro/io/error.hpp"
 #include "dancepro/nn/model_file.hpp"
 #include "dancepro/nn/network_file.hpp"
@@ -35,8 +37,12 @@ TEST(ModelExport, AHalfPrecisionCopyLoadsAsTheSameNetworkToFloat16Rounding) {
   const auto original = nn::load_enhance_net(start.run.model(), c10::Device(c10::kCPU));
   const auto shipped = nn::load_enhance_net(request.out, c10::Device(c10::kCPU));
   const auto a = original.net->parameters(), b = shipped.net->parameters();
+  // Rounding to float16 (10 mantissa bits, to nearest) moves a value by at most 2⁻¹¹ of itself in
+  // float16's normal range and by at most 2⁻²⁵ (half its subnormal spacing) below 2⁻¹⁴; relative
+  // to the rounded value b that is < 2⁻¹⁰ |b|. allclose: |a − b| ≤ atol + rtol · |b|.
   for (std::size_t i = 0; i < a.size(); ++i)
-    EXPECT_TRUE(torch::allclose(a[i], b[i], 1e-3, 1e-4)) << "parameter " << i;
+    EXPECT_TRUE(torch::allclose(a[i], b[i], /*rtol=*/std::ldexp(1.0, -10), /*atol=*/std::ldexp(1.0, -25)))
+        << "parameter " << i;
 }
 
 TEST(ModelExport, ARunWithoutAModelIsAnError) {

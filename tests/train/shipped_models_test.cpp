@@ -47,7 +47,13 @@ TEST(ShippedModels, CarryTheirNetworkConfigAndProvenance) {
 TEST(ShippedModels, TheAlignmentNetworkBeatsTheUntouchedTiming) {
   const ShippedPipeline& p = pipeline();
   const double time_error = mean_time_error(p.paths, p.val);
-  EXPECT_NEAR(time_error, 20.089, 0.005);  // docs/training.md §5: exact music features
+  // docs/training.md §5 (exact music features). Another CPU's float32 kernels (oneDNN, OpenBLAS)
+  // change the encoders' outputs by reordered sums only: ≲ 5 layers · √4,096 · ε ≈ 4e-5 of their
+  // size. DTW then takes another step only where two accumulated costs lie within that of each
+  // other, and each such flip moves a few cells of one copy's path by one frame, i.e. its copy's
+  // TimeError by k/L and the mean over 80 copies by k/(80 L). 0.005 allows k/L = 0.4 over the
+  // whole set — forty percent of one dance shifted by a frame, far more than ties at 4e-5.
+  EXPECT_NEAR(time_error, 20.089, 0.005);
   EXPECT_LT(time_error, input_time_error(p.val) - 3.0);
 }
 
@@ -56,7 +62,11 @@ TEST(ShippedModels, ThePipelineBeatsTheUntouchedPose) {
   auto enhancer = nn::load_enhance_net(shipped("enhance"), c10::Device(c10::kCPU));
   const double pose_error = mean_pose_error(enhancer.net, p.val, path_alignments(p.paths, p.val), true,
                                             c10::Device(c10::kCPU), false);
-  EXPECT_NEAR(pose_error, 2.5447, 0.0005);  // docs/training.md §5
+  // docs/training.md §5. Reordered float32 sums move the enhancement output by ≲ 8 layers · √4,096
+  // · ε ≈ 6e-5 of its size, so PoseError (≈ 2.5) by ≲ 1.5e-4; a DTW flip as above changes one
+  // music frame's warp of one copy, i.e. the mean by ≲ (a frame's error, < 10) / (80 L ≈ 45,000)
+  // ≈ 2e-4 per flipped frame. 0.0005 holds one flip on top of the rounding.
+  EXPECT_NEAR(pose_error, 2.5447, 0.0005);
   EXPECT_LT(pose_error, input_pose_error(p.val) - 0.5);
 }
 

@@ -7,6 +7,7 @@ target_sources(dancepro_torch PRIVATE
   checkpoint.cpp
   enhance_training.cpp
   epoch_loop.cpp
+  finetune_cells.cpp
   layout_losses.cpp
   metrics_log.cpp
   model_export.cpp

@@ -9,6 +9,7 @@ dancepro_test_suite(train TORCH SOURCES
   checkpoint_test.cpp
   enhance_training_test.cpp
   epoch_loop_test.cpp
+  finetune_cells_test.cpp
   layout_losses_test.cpp
   metrics_log_test.cpp
   model_export_test.cpp

@@ -75,6 +75,23 @@ align::Path cuda_path(const torch::Tensor& normalised, int frames) {
 }
 #endif
 
+// Calls `use(e, normalised)` with each copy's normalised affinity, `net` in eval mode without
+// gradients (its mode restored after), under a progress bar.
+template <class Use>
+void for_each_affinity(nn::AlignNet& net, const data::TrainingSet& set, const c10::Device& device, bool bf16,
+                       const std::string& label, Use&& use) {
+  const bool was_training = net->is_training();
+  net->eval();
+  torch::NoGradGuard no_grad;
+  io::Progress bar(label, set.size(), "dances");
+  for (int e = 0; e < set.size(); ++e) {
+    use(e, normalised_affinity(net, set, e, device, bf16));
+    bar.advance();
+  }
+  bar.finish();
+  if (was_training) net->train();
+}
+
 }  // namespace
 
 DtwPlace parse_dtw_place(const std::string& name, const c10::Device& device) {
@@ -96,45 +113,29 @@ DtwPlace parse_dtw_place(const std::string& name, const c10::Device& device) {
 std::vector<align::Path> predict_paths(nn::AlignNet& net, const data::TrainingSet& set,
                                        const c10::Device& device, bool bf16, DtwPlace dtw,
                                        const std::string& label) {
-  const bool was_training = net->is_training();
-  net->eval();
-  torch::NoGradGuard no_grad;
   std::vector<align::Path> paths;
   paths.reserve(set.size());
-  io::Progress bar(label, set.size(), "dances");
-  for (int e = 0; e < set.size(); ++e) {
-    const int frames = set.frames(e);
-    const torch::Tensor normalised = normalised_affinity(net, set, e, device, bf16);
+  for_each_affinity(net, set, device, bf16, label, [&](int e, const torch::Tensor& normalised) {
 #ifdef DANCEPRO_WITH_CUDA
-    paths.push_back(dtw == DtwPlace::Cuda ? cuda_path(normalised, frames) : cpu_path(normalised, frames));
+    paths.push_back(dtw == DtwPlace::Cuda ? cuda_path(normalised, set.frames(e)) : cpu_path(normalised, set.frames(e)));
 #else
     (void)dtw;
-    paths.push_back(cpu_path(normalised, frames));
+    paths.push_back(cpu_path(normalised, set.frames(e)));
 #endif
-    bar.advance();
-  }
-  bar.finish();
-  if (was_training) net->train();
+  });
   return paths;
 }
 
 std::vector<BestMatches> predict_best_matches(nn::AlignNet& net, const data::TrainingSet& set,
                                               const c10::Device& device, bool bf16, const std::string& label) {
-  const bool was_training = net->is_training();
-  net->eval();
-  torch::NoGradGuard no_grad;
   std::vector<BestMatches> matches;
   matches.reserve(set.size());
-  io::Progress bar(label, set.size(), "dances");
-  for (int e = 0; e < set.size(); ++e) {
+  for_each_affinity(net, set, device, bf16, label, [&](int e, const torch::Tensor& normalised) {
     const int frames = set.frames(e);
-    const torch::Tensor block = host_block(normalised_affinity(net, set, e, device, bf16), frames);
+    const torch::Tensor block = host_block(normalised, frames);
     const Eigen::Map<const align::CostMatrix<float>> cost(block.data_ptr<float>(), frames, frames);
     matches.push_back(align::best_row_per_column(cost));
-    bar.advance();
-  }
-  bar.finish();
-  if (was_training) net->train();
+  });
   return matches;
 }
 

@@ -4,8 +4,9 @@
 
 #include <algorithm>
 #include <numeric>
-#include <thread>
 #include <string>
+#include <thread>
+#include <unordered_map>
 
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/hashing.hpp"
@@ -42,14 +43,21 @@ std::int64_t batches_per_epoch(int examples, int batch_size) {
 }
 
 std::vector<std::vector<int>> bucketed_epoch_batches(std::uint64_t seed, std::int64_t epoch,
-                                                     std::span<const int> lengths, int batch_size,
-                                                     int pool_batches) {
+                                                     std::span<const int> lengths, std::span<const int> dances,
+                                                     int batch_size, int pool_batches) {
   if (pool_batches < 1) throw Error("data.bucket_pool: must be at least 1 batch");
   const int examples = static_cast<int>(lengths.size());
   if (examples == 0) return {};
+  if (!dances.empty() && dances.size() != lengths.size()) throw Error("bucketed batches: one dance per example");
   // The padded layout's permutation (one batch of everything), so that both layouts draw the
   // same order and only the grouping differs.
   std::vector<int> order = epoch_batches(seed, epoch, examples, examples).front();
+  if (!dances.empty()) {  // rounds: the k-th copy of each dance, in the permutation's order
+    std::vector<int> round(static_cast<std::size_t>(examples));
+    std::unordered_map<int, int> seen;
+    for (const int e : order) round[e] = seen[dances[e]]++;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return round[a] < round[b]; });
+  }
   const std::int64_t pool = static_cast<std::int64_t>(pool_batches) * batch_size;
   std::vector<std::vector<int>> batches;
   for (std::int64_t first = 0; first < examples; first += pool) {
@@ -77,9 +85,12 @@ BatchPlan plan_batch(const TrainingSet& set, std::uint64_t seed, std::int64_t ep
     batches = epoch_batches(seed, epoch, set.size(), options.batch_size);
   } else {
     // A window's length does not depend on where it is cropped: sort by it before cropping.
-    std::vector<int> lengths(static_cast<std::size_t>(set.size()));
-    for (int e = 0; e < set.size(); ++e) lengths[e] = std::min(set.frames(e), total);
-    batches = bucketed_epoch_batches(seed, epoch, lengths, options.batch_size, options.pool_batches);
+    std::vector<int> lengths(static_cast<std::size_t>(set.size())), dances(lengths.size());
+    for (int e = 0; e < set.size(); ++e) {
+      lengths[e] = std::min(set.frames(e), total);
+      dances[e] = set.dances.amateurs[e].professional;
+    }
+    batches = bucketed_epoch_batches(seed, epoch, lengths, dances, options.batch_size, options.pool_batches);
   }
   if (index < 0 || index >= static_cast<std::int64_t>(batches.size()))
     throw Error("batch " + std::to_string(index) + " of an epoch of " + std::to_string(batches.size()));

@@ -8,7 +8,6 @@
 #include <sstream>
 
 #include "dancepro/io/error.hpp"
-
 #include "dancepro/io/progress.hpp"
 
 namespace dancepro::train {

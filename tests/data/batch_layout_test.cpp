@@ -22,7 +22,7 @@ std::vector<int> made_up_lengths(int n) {
 TEST(BatchLayout, BucketedEpochsVisitEveryPairOnceInAsManyBatches) {
   const auto lengths = made_up_lengths(203);
   for (const int pool : {1, 3, 100}) {
-    const auto batches = bucketed_epoch_batches(4, 2, lengths, 16, pool);
+    const auto batches = bucketed_epoch_batches(4, 2, lengths, {}, 16, pool);
     EXPECT_EQ(static_cast<std::int64_t>(batches.size()), batches_per_epoch(203, 16)) << "pool " << pool;
     std::multiset<int> seen;
     int short_batches = 0;
@@ -43,7 +43,7 @@ TEST(BatchLayout, BucketedBatchesHoldNeighboursInLengthWithinTheirPool) {
   const auto order = epoch_batches(1, 3, 256, 256).front();
   std::vector<int> pool_of(256);
   for (int i = 0; i < 256; ++i) pool_of[order[i]] = i / (batch * pool);
-  for (const auto& b : bucketed_epoch_batches(1, 3, lengths, batch, pool)) {
+  for (const auto& b : bucketed_epoch_batches(1, 3, lengths, {}, batch, pool)) {
     const int p = pool_of[b.front()];
     const auto [shortest, longest] = std::minmax_element(b.begin(), b.end(), [&](int x, int y) { return lengths[x] < lengths[y]; });
     // No pair of the same pool lies strictly between the batch's shortest and longest: the
@@ -56,12 +56,41 @@ TEST(BatchLayout, BucketedBatchesHoldNeighboursInLengthWithinTheirPool) {
   }
 }
 
+TEST(BatchLayout, BucketedBatchesKeepTheCopiesOfADanceApart) {
+  // 64 dances × 4 copies; a copy has its dance's length. Pools of 2 batches of 16 = 32 copies:
+  // rounds of 64 first copies, 64 second copies, … so a pool never holds two copies of a dance
+  // (64 is a multiple of 32: no pool straddles two rounds).
+  std::vector<int> lengths, dances;
+  for (int d = 0; d < 64; ++d)
+    for (int k = 0; k < 4; ++k) {
+      lengths.push_back(300 + (d * 7919) % 2600);
+      dances.push_back(d);
+    }
+  for (std::int64_t epoch = 0; epoch < 3; ++epoch) {
+    const auto batches = bucketed_epoch_batches(9, epoch, lengths, dances, 16, 2);
+    EXPECT_EQ(batches.size(), 16u);
+    for (const auto& b : batches) {
+      std::set<int> distinct;
+      for (int e : b) distinct.insert(dances[e]);
+      EXPECT_EQ(distinct.size(), b.size()) << "epoch " << epoch;
+    }
+  }
+  // Without the dances, equal lengths sit side by side in a sorted pool and share batches.
+  int shared = 0;
+  for (const auto& b : bucketed_epoch_batches(9, 0, lengths, {}, 16, 2)) {
+    std::set<int> distinct;
+    for (int e : b) distinct.insert(dances[e]);
+    shared += static_cast<int>(b.size() - distinct.size());
+  }
+  EXPECT_GT(shared, 0);
+}
+
 TEST(BatchLayout, BucketedOrderDependsOnSeedAndEpochOnly) {
   const auto lengths = made_up_lengths(100);
-  EXPECT_EQ(bucketed_epoch_batches(3, 5, lengths, 8, 4), bucketed_epoch_batches(3, 5, lengths, 8, 4));
-  EXPECT_NE(bucketed_epoch_batches(3, 5, lengths, 8, 4), bucketed_epoch_batches(3, 6, lengths, 8, 4));
-  EXPECT_NE(bucketed_epoch_batches(3, 5, lengths, 8, 4), bucketed_epoch_batches(4, 5, lengths, 8, 4));
-  EXPECT_TRUE(bucketed_epoch_batches(3, 5, {}, 8, 4).empty());
+  EXPECT_EQ(bucketed_epoch_batches(3, 5, lengths, {}, 8, 4), bucketed_epoch_batches(3, 5, lengths, {}, 8, 4));
+  EXPECT_NE(bucketed_epoch_batches(3, 5, lengths, {}, 8, 4), bucketed_epoch_batches(3, 6, lengths, {}, 8, 4));
+  EXPECT_NE(bucketed_epoch_batches(3, 5, lengths, {}, 8, 4), bucketed_epoch_batches(4, 5, lengths, {}, 8, 4));
+  EXPECT_TRUE(bucketed_epoch_batches(3, 5, {}, {}, 8, 4).empty());
 }
 
 TEST(BatchLayout, ABucketedBatchIsPaddedToWhatItsLongestPairNeeds) {
@@ -78,7 +107,8 @@ TEST(BatchLayout, ABucketedBatchIsPaddedToWhatItsLongestPairNeeds) {
     int longest = 0;
     for (const auto& w : plan.windows) longest = std::max(longest, w.length);
     EXPECT_EQ(plan.padded_length, std::min(512, (longest + 48 + 7) / 8 * 8));
-    EXPECT_EQ(plan.windows[0].length, plan.windows[1].length);  // copies of one dance pair up
+    // One pool holds the whole epoch, both rounds of copies: a dance's two copies are neighbours.
+    EXPECT_EQ(plan.windows[0].length, plan.windows[1].length);
     padded.insert(plan.padded_length);
   }
   EXPECT_EQ(padded, (std::multiset<int>{184, 352, 464, 512}));  // 130, 300, 410 frames; 512 (the crop): T̄ itself
@@ -109,7 +139,7 @@ TEST(BatchLayout, NamesAreParsedAtTheBoundary) {
   EXPECT_EQ(parse_batch_layout("padded"), BatchLayout::Padded);
   EXPECT_EQ(parse_batch_layout("bucketed"), BatchLayout::Bucketed);
   EXPECT_THROW(parse_batch_layout("sorted"), Error);
-  EXPECT_THROW(bucketed_epoch_batches(1, 1, made_up_lengths(4), 2, 0), Error);
+  EXPECT_THROW(bucketed_epoch_batches(1, 1, made_up_lengths(4), {}, 2, 0), Error);
 }
 
 }  // namespace

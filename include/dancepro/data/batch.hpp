@@ -32,22 +32,26 @@ enum class BatchLayout {
   // train dance has 855 frames on average, so about 70 % of each step is padding.
   Padded,
   // Every example once per epoch as well, and as many batches, but of similar lengths: the
-  // permutation of epoch_batches is cut into pools of `pool_batches` batches, each pool is
-  // sorted by length (stably, so equal lengths keep the random order) and cut into batches, and
-  // the batches are shuffled (seed, epoch). Each batch is padded only to what its longest pair
-  // needs for padding-independent outputs (the stage's `needed_length`, at most total_length).
-  // Pools keep the composition of a batch random from epoch to epoch; one pool per epoch would
-  // put the four copies of a dance (of equal length) into one batch every time.
+  // permutation of epoch_batches is arranged in rounds — the first copy of every dance in the
+  // permutation's order, then every second copy, … — and cut into pools of `pool_batches`
+  // batches; each pool is sorted by length (stably, so equal lengths keep the random order) and
+  // cut into batches, and the batches are shuffled (seed, epoch). Each batch is padded only to
+  // what its longest pair needs for padding-independent outputs (the stage's `needed_length`, at
+  // most total_length). Pools keep the composition of a batch random from epoch to epoch, and
+  // rounds keep the copies of a dance apart: they have equal lengths, so in one sorted pool they
+  // would share a batch (at batch 64 and pools of 16 batches, 83 % of a batch's copies would be
+  // of distinct dances instead of the random batches' 98 %; with rounds 99 %).
   Bucketed,
 };
 
 // "padded" or "bucketed"; throws dancepro::Error naming `key` otherwise.
 BatchLayout parse_batch_layout(const std::string& name, const std::string& key = "data.layout");
 
-// Bucketed epochs (see BatchLayout::Bucketed): `lengths[e]` is example e's window length.
+// Bucketed epochs (see BatchLayout::Bucketed): `lengths[e]` is example e's window length,
+// `dances[e]` the dance it is a copy of (empty: every example its own dance, no rounds).
 std::vector<std::vector<int>> bucketed_epoch_batches(std::uint64_t seed, std::int64_t epoch,
-                                                     std::span<const int> lengths, int batch_size,
-                                                     int pool_batches);
+                                                     std::span<const int> lengths, std::span<const int> dances,
+                                                     int batch_size, int pool_batches);
 
 // The window of example `example` (of `frames` frames) in epoch `epoch`: the whole pair when it
 // fits in `total_length`, else `total_length` frames from an offset drawn uniformly from (seed,

@@ -8,6 +8,8 @@ target_sources(dancepro_torch PRIVATE
   dance_inference.cpp
   enhance_training.cpp
   epoch_loop.cpp
+  finetune_cells.cpp
+  layout_losses.cpp
   metrics_log.cpp
   model_export.cpp
   run_directory.cpp

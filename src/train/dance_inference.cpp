@@ -14,10 +14,6 @@
 namespace dancepro::train {
 namespace {
 
-// DESIGN §5.4: the stride-1 encoders need T̄ ≥ T + 48 for padding-independent outputs.
-int align_length(int frames) { return (frames + 48 + 7) / 8 * 8; }
-// DESIGN §5.4: DanceEnc's real outputs are independent of T̄ ≥ 8⌊(T−1)/8⌋ + 121.
-int enhance_length(int frames) { return 8 * ((frames - 1) / 8) + 128; }
 
 // frames × channels, frame-major → [1, channels, total] zero-padded, and the padding mask.
 torch::Tensor channels_first(std::span<const float> values, int frames, int channels, int total) {
@@ -44,8 +40,9 @@ align::Path cpu_path(const torch::Tensor& block) {
 }
 
 #ifdef DANCEPRO_WITH_CUDA
-align::Path cuda_path(const torch::Tensor& normalised, int frames) {
-  const torch::Tensor cost = normalised.to(torch::kFloat32).contiguous().unsqueeze(0);
+align::Path cuda_path(const torch::Tensor& block) {
+  const torch::Tensor cost = block.to(torch::kFloat32).contiguous().unsqueeze(0);
+  const int frames = static_cast<int>(block.size(0));
   align::DtwCudaBatch batch;
   batch.costs = cost.data_ptr<float>();
   batch.cost_type = align::CudaCostType::Float32;
@@ -108,12 +105,13 @@ DtwPlace parse_dtw_place(const std::string& name, const c10::Device& device) {
   throw Error("finetune.dtw: expected auto, cpu or cuda, got '" + name + "'");
 }
 
-AlignmentPrediction predict_alignment(nn::AlignNet& net, std::span<const float> motion_features,
-                                      std::span<const float> music, int frames, const c10::Device& device,
-                                      bool bf16, DtwPlace dtw, bool keep_affinity) {
+torch::Tensor predict_affinity(nn::AlignNet& net, std::span<const float> motion_features, std::span<const float> music,
+                               int frames, const c10::Device& device, bool bf16) {
   if (frames < 1) throw Error("alignment: a dance needs at least one frame");
   InferenceScope scope(*net);
-  const int total = align_length(frames);
+  // DESIGN §5.4: from the network's own reach on (T + 48 for the paper's encoders), rounded up
+  // to 8 frames.
+  const int total = (net->padding_independent_length(frames) + 7) / 8 * 8;
   const torch::Tensor motion = channels_first(motion_features, frames, data::kMotionFeatureChannels, total);
   const torch::Tensor melody = channels_first(music, frames, data::kMelBands, total);
   torch::Tensor affinity;
@@ -123,15 +121,21 @@ AlignmentPrediction predict_alignment(nn::AlignNet& net, std::span<const float> 
         net->forward(motion.to(device), melody.to(device), padding_mask(frames, total).to(device));
     affinity = nn::affinity(latents.motion.to(torch::kFloat32), latents.music.to(torch::kFloat32));
   }
-  const torch::Tensor normalised = nn::minmax_normalise(affinity)[0];
+  // Normalised with the padding in the tensor (its minimum is then 0, as in the authors' batch).
+  return nn::minmax_normalise(affinity)[0].narrow(0, 0, frames).narrow(1, 0, frames).contiguous();
+}
+
+AlignmentPrediction predict_alignment(nn::AlignNet& net, std::span<const float> motion_features,
+                                      std::span<const float> music, int frames, const c10::Device& device,
+                                      bool bf16, DtwPlace dtw, bool keep_affinity) {
+  const torch::Tensor block = predict_affinity(net, motion_features, music, frames, device, bf16);
   AlignmentPrediction prediction;
 #ifdef DANCEPRO_WITH_CUDA
-  if (dtw == DtwPlace::Cuda) prediction.path = cuda_path(normalised, frames);
+  prediction.path = dtw == DtwPlace::Cuda ? cuda_path(block) : cpu_path(block);
 #else
   (void)dtw;
+  prediction.path = cpu_path(block);
 #endif
-  const torch::Tensor block = normalised.narrow(0, 0, frames).narrow(1, 0, frames);
-  if (prediction.path.empty()) prediction.path = cpu_path(block);
   if (keep_affinity) prediction.affinity = block.to(torch::kFloat32).cpu().contiguous();
   return prediction;
 }
@@ -142,7 +146,7 @@ std::vector<float> enhance_directions(nn::EnhanceNet& net, std::span<const float
   if (frames < 1) throw Error("enhancement: a dance needs at least one frame");
   if (alignment.frames != frames) throw Error("enhancement: the alignment is not of the dance's length");
   InferenceScope scope(*net);
-  const int total = enhance_length(frames);
+  const int total = net->padding_independent_length(frames);
   const int factor = net->downsampling();
   const int latent = total / factor;
   torch::Tensor pooled = torch::zeros({1, latent, latent}, torch::kFloat32);

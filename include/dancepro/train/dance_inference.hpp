@@ -1,14 +1,13 @@
 // The two networks on one dance, as validation, fine-tuning and `enhance` run them (one code path,
 // so the tools and the library give the same numbers).
 //
-// Alignment (DESIGN §5.4, §5.5): MotionEnc and MusicEnc on the dance alone, padded to T̄ = L + 48
-// rounded up to 8 frames (the stride-1 encoders' real outputs do not depend on the padding from
-// L + 48 on, and with padding in the tensor the normalisation's minimum is 0, so the path is the
-// one the authors' T̄ = 3,000 batch of one gives); the affinity min–max normalised as the authors
-// do; their DTW on the L × L block.
-// Enhancement: DanceEnc on the dance alone, padded to T̄ = 8⌊(L−1)/8⌋ + 128 (real outputs are
-// independent of the padding from 8⌊(L−1)/8⌋ + 121 on), with the alignment pooled as the network
-// takes it.
+// Alignment (DESIGN §5.4, §5.5): MotionEnc and MusicEnc on the dance alone, padded to the
+// network's padding-independent length rounded up to 8 frames (L + 48 for the paper's stride-1
+// encoders: their real outputs do not depend on the padding from there on, and with padding in the
+// tensor the normalisation's minimum is 0, so the path is the one the authors' T̄ = 3,000 batch of
+// one gives); the affinity min–max normalised as the authors do; their DTW on the L × L block.
+// Enhancement: DanceEnc on the dance alone, padded to its padding-independent length
+// (8⌊(L−1)/8⌋ + 128 for the paper's network), with the alignment pooled as the network takes it.
 #pragma once
 
 #include <span>
@@ -42,6 +41,11 @@ struct AlignmentPrediction {
 // `motion_features`: frames × 126, `music`: frames × 80, both frame-major. `net` runs in eval mode
 // without gradients (its mode is restored); `bf16` autocasts the encoders on CUDA (the affinity
 // is taken in float32 from their outputs).
+// The min–max normalised affinity's L × L block (float32, on `device`): what DTW and the best
+// matches take.
+torch::Tensor predict_affinity(nn::AlignNet& net, std::span<const float> motion_features, std::span<const float> music,
+                               int frames, const c10::Device& device, bool bf16);
+
 AlignmentPrediction predict_alignment(nn::AlignNet& net, std::span<const float> motion_features,
                                       std::span<const float> music, int frames, const c10::Device& device,
                                       bool bf16, DtwPlace dtw, bool keep_affinity = false);

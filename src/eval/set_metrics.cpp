@@ -67,7 +67,7 @@ auto for_dance(const DancePositions& dance, F&& compute) {
 
 // Features that overflowed (a BVH value of 1e308) are refused at their dance, before the
 // Fréchet distance would report them without saying whose they are.
-DanceFeatures checked_features_of(const DancePositions& dance, const UntouchedInputOptions& options) {
+DanceFeatures checked_features_of(const DancePositions& dance, const EvalOptions& options) {
   return for_dance(dance, [&] {
     DanceFeatures f = features_of(dance, options);
     if (!f.kinetic.allFinite()) throw Error("kinetic features are not finite (the dance's values are too large)");

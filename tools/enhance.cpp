@@ -50,15 +50,21 @@ work: --up and --units override what is detected.
 Many dances: --input DIR --music-dir DIR pairs each DIR/NAME.bvh with NAME.wav|flac|ogg|mp3 (or, for
 AIST++ names, the song id: gBR_..._mBR0_ch01 -> mBR0.mp3); --list FILE takes lines "DANCE SONG
 [OFFSET_S]". Each dance writes OUT/NAME.bvh and OUT/NAME.alignment.npy (and NAME.report.json with
---reports, NAME.affinity.svg|png with --plots). A dance that fails is reported and skipped.
+--reports, NAME.affinity.svg|png with --plots, NAME.feedback.json with --feedbacks). A dance that fails
+is reported and skipped.
+
+Feedback for the dancer (--feedback, --feedback-plot; docs/feedback.md): per music beat how many ms
+early (-) or late (+) the dance was before enhancement (from the alignment path) and after it (the
+output's kinematic beats), the worst passages, and per limb and beat how much larger the enhanced
+movement is than the dancer's (a ratio, 1 = the same).
 
 Exit codes: 0 every output written; 2 bad input (nothing written); 3 some dances of a batch failed.)";
 
 struct Request {
   std::string dance, music, input, music_dir, list, out, model_dir;
   std::string mode = "full", preset, device = "cpu";
-  std::string alignment_out, report, plot, plots;
-  bool reports = false;
+  std::string alignment_out, report, plot, plots, feedback, feedback_plot;
+  bool reports = false, feedbacks = false;
   EnhanceOptions options;
   int threads = 0, jobs = 1, decimals = 6;
 };
@@ -86,6 +92,8 @@ int enhance_one(const Request& r, const Enhancer& enhancer, const ReportContext&
   paths.alignment = r.alignment_out;
   paths.report = r.report;
   paths.plot = r.plot;
+  paths.feedback = r.feedback;
+  paths.feedback_plot = r.feedback_plot;
   paths.decimals = r.decimals;
   check_outputs(paths, r.dance, r.music);
   if (!paths.plot.empty() && r.options.mode == EnhanceMode::Spatial)
@@ -107,7 +115,7 @@ int enhance_one(const Request& r, const Enhancer& enhancer, const ReportContext&
 int enhance_many(const Request& r, const Enhancer& enhancer, const ReportContext& context) {
   if (r.out.empty()) throw Error("--out DIR: a batch needs an output folder");
   const std::vector<EnhanceJob> jobs = r.list.empty() ? jobs_from_folders(r.input, r.music_dir) : jobs_from_list(r.list);
-  BatchOutputs outputs{r.out, r.reports, r.plots, r.decimals};
+  BatchOutputs outputs{r.out, r.reports, r.plots, r.decimals, r.feedbacks};
   if (!outputs.plot_format.empty() && outputs.plot_format != "svg" && outputs.plot_format != "png")
     throw Error("--plots: expected svg or png, got '" + outputs.plot_format + "'");
   if (!r.input.empty() && fs::exists(r.out) && fs::equivalent(r.input, r.out))
@@ -155,7 +163,10 @@ int main(int argc, char** argv) {
   app.add_option("--alignment-out", r.alignment_out, "also write F.npy: per output frame, the fractional input frame it shows");
   app.add_option("--report", r.report, "also write F.json: inputs, models, settings, skeleton, timings, beats");
   app.add_option("--plot", r.plot, "also write F.svg or F.png: the affinity with the DTW path");
+  app.add_option("--feedback", r.feedback, "also write F.json: the dancer's timing per beat and amplitude per limb");
+  app.add_option("--feedback-plot", r.feedback_plot, "also write F.svg: the feedback as one timeline");
   app.add_flag("--reports", r.reports, "batch: also write NAME.report.json");
+  app.add_flag("--feedbacks", r.feedbacks, "batch: also write NAME.feedback.json");
   app.add_option("--plots", r.plots, "batch: also write NAME.affinity.FORMAT (svg or png)");
   app.add_option("--decimals", r.decimals, "digits after the point in the output's MOTION values")
       ->check(CLI::Range(0, 17))->capture_default_str();
@@ -172,9 +183,12 @@ int main(int argc, char** argv) {
     if (single && (r.dance.empty() || r.music.empty())) throw Error("one dance needs both --dance and --music");
     if (!r.input.empty() && (r.music_dir.empty() || !r.list.empty()))
       throw Error("--input DIR needs --music-dir DIR (and no --list)");
-    if (single && (r.reports || !r.plots.empty())) throw Error("--reports and --plots are for batches; use --report F and --plot F");
-    if (batch && (!r.alignment_out.empty() || !r.report.empty() || !r.plot.empty()))
-      throw Error("--alignment-out, --report and --plot are for one dance; a batch writes NAME.alignment.npy (and --reports, --plots)");
+    if (single && (r.reports || !r.plots.empty() || r.feedbacks))
+      throw Error("--reports, --plots and --feedbacks are for batches; use --report F, --plot F and --feedback F");
+    if (batch && (!r.alignment_out.empty() || !r.report.empty() || !r.plot.empty() || !r.feedback.empty() ||
+                  !r.feedback_plot.empty()))
+      throw Error("--alignment-out, --report, --plot, --feedback and --feedback-plot are for one dance; a batch writes "
+                  "NAME.alignment.npy (and --reports, --plots, --feedbacks)");
     r.options.mode = parse_mode(r.mode);
     const c10::Device device = nn::parse_device(r.device);
     // A batch shares the cores among its dances at a time.

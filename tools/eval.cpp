@@ -5,9 +5,11 @@
 //        [--markdown OUT] [--per-dance] [--pose-space root-centred|global] [--joints 20|21]
 //        [--pool dances|frames] [--legacy-ee] [--norm reference|union|none] [--no-fid-g]
 //        [--fid-g-joints YAML] [--joint-map PRESET|YAML] [--no-beat-align] [--ba-variant bailando|aist]
+//        [--feedback DIR]
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <string>
 
@@ -23,6 +25,7 @@
 #include "dancepro/nn/device.hpp"
 #include "dancepro/pipeline/enhance.hpp"
 #include "dancepro/pipeline/enhance_set.hpp"
+#include "dancepro/pipeline/feedback_set.hpp"
 #endif
 
 namespace {
@@ -67,6 +70,18 @@ std::pair<DanceSet, SetLabel> predicted_set(const Predictions& p, const AmateurM
 #endif
 }
 
+// `--feedback DIR`: the dancer's feedback for every dance (pipeline/feedback_set.hpp).
+void write_feedback(const std::string& dir, const AmateurManifest& manifest, const DanceSet& input,
+                    const DanceSet& enhanced, const Predictions& p) {
+#ifdef DANCEPRO_TOOL_WITH_TORCH
+  const bool has_path = !p.pred_dir.empty() || p.mode != "spatial";
+  dancepro::pipeline::write_set_feedback(dir, manifest, dancepro::pipeline::set_feedback(input, enhanced, has_path));
+  std::printf("\nfeedback for %zu dances: %s (and feedback_set.json)\n", manifest.dances.size(), dir.c_str());
+#else
+  (void)dir, (void)manifest, (void)input, (void)enhanced, (void)p;
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -85,6 +100,7 @@ int main(int argc, char** argv) {
   bool legacy_ee = false;
   bool no_fid_g = false;
   bool no_beat_align = false;
+  std::string feedback_dir;
   int joints = 20;
   EvalOptions options;
   app.add_option("--manifest", manifest_path,
@@ -133,6 +149,9 @@ int main(int argc, char** argv) {
                  "YAML map of the 24 SMPL joints to canonical roles (default: "
                  "configs/eval/fid_g_joints.yaml)")
       ->check(CLI::ExistingFile);
+  app.add_option("--feedback", feedback_dir,
+                 "with --pred or --model: also write DIR/NAME.feedback.json for every dance (the dancer's timing per "
+                 "beat and amplitude per limb, docs/feedback.md) and DIR/feedback_set.json");
   app.set_version_flag("--version", DANCEPRO_VERSION);
 
   return dancepro::io::run_tool(app, argc, argv, [&] {
@@ -140,6 +159,16 @@ int main(int argc, char** argv) {
     options.kinetic.legacy_energy_expenditure = legacy_ee;
     options.geometric = !no_fid_g;
     if (!smpl_roles_path.empty()) options.smpl_roles = read_smpl_roles(smpl_roles_path);
+    if (!feedback_dir.empty()) {
+#ifndef DANCEPRO_TOOL_WITH_TORCH
+      throw dancepro::Error("--feedback needs a build with LibTorch (this eval was built without it)");
+#endif
+      if (!*pred && !*model) throw dancepro::Error("--feedback tells what enhance made: give --pred DIR or --model DIR");
+      if (no_beat_align || !dancepro::audio::have_decoder())
+        throw dancepro::Error("--feedback needs the songs' beats: drop --no-beat-align (and build with an audio decoder)");
+      if (std::filesystem::exists(feedback_dir) && !std::filesystem::is_directory(feedback_dir))
+        throw dancepro::Error(feedback_dir, "--feedback: is not a folder");
+    }
 
     const AmateurManifest manifest = read_amateur_manifest(manifest_path, amateur_dir);
     const DanceSetOptions set_options{.joint_map = joint_map,
@@ -174,6 +203,8 @@ int main(int argc, char** argv) {
     if (!markdown_path.empty()) dancepro::io::write_file_atomically(markdown_path, format_comparison_markdown(rows, options));
     std::fputs(format_set_table(manifest, enhanced, options, per_dance, label).c_str(), stdout);
     std::fputs(("\n" + format_comparison_table(rows, options)).c_str(), stdout);
+    if (!feedback_dir.empty())
+      about_the_manifest([&] { write_feedback(feedback_dir, manifest, input, enhanced_set, predictions); });
     return 0;
   });
 }

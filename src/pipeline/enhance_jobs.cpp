@@ -114,6 +114,7 @@ OutputPaths job_outputs(const BatchOutputs& outputs, const EnhanceJob& job) {
   paths.alignment = outputs.folder / (job.name + ".alignment.npy");
   if (outputs.reports) paths.report = outputs.folder / (job.name + ".report.json");
   if (!outputs.plot_format.empty()) paths.plot = outputs.folder / (job.name + ".affinity." + outputs.plot_format);
+  if (outputs.feedbacks) paths.feedback = outputs.folder / (job.name + ".feedback.json");
   paths.decimals = outputs.decimals;
   return paths;
 }

@@ -1,11 +1,15 @@
 #include "dancepro/pipeline/enhance_outputs.hpp"
 
+#include <optional>
 #include <system_error>
 
 #include "dancepro/io/atomic_file.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/npy.hpp"
 #include "dancepro/pipeline/affinity_plot.hpp"
+#include "dancepro/pipeline/feedback.hpp"
+#include "dancepro/pipeline/feedback_json.hpp"
+#include "dancepro/pipeline/feedback_plot.hpp"
 
 namespace dancepro::pipeline {
 namespace {
@@ -19,17 +23,22 @@ bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
 }  // namespace
 
 void check_outputs(const OutputPaths& paths, const std::filesystem::path& dance, const std::filesystem::path& song) {
-  for (const auto* out : {&paths.bvh, &paths.alignment, &paths.report, &paths.plot}) {
+  for (const auto* out : {&paths.bvh, &paths.alignment, &paths.report, &paths.plot, &paths.feedback, &paths.feedback_plot}) {
     if (out->empty()) continue;
     for (const auto* in : {&dance, &song})
       if (same_file(*out, *in)) throw Error(out->string(), "is an input of this run; an output never overwrites an input");
   }
   if (!paths.plot.empty() && plot_format_of(paths.plot).empty())
     throw Error(paths.plot.string(), "a plot is .svg or .png");
+  if (!paths.feedback_plot.empty() && plot_format_of(paths.feedback_plot) != "svg")
+    throw Error(paths.feedback_plot.string(), "a feedback plot is .svg");
 }
 
 void write_outputs(const OutputPaths& paths, const ReportContext& context, const EnhanceResult& result,
                    const Models& models) {
+  std::optional<DanceFeedback> feedback;
+  if (!paths.feedback.empty() || !paths.feedback_plot.empty())
+    feedback = dance_feedback(result, motion::read_bvh(context.dance), needs_alignment(context.options.mode));
   motion::write_bvh(paths.bvh, result.bvh, {.decimals = paths.decimals});
   if (!paths.alignment.empty()) {
     const std::int64_t shape[] = {static_cast<std::int64_t>(result.alignment.size())};
@@ -37,6 +46,8 @@ void write_outputs(const OutputPaths& paths, const ReportContext& context, const
   }
   if (!paths.report.empty()) io::write_file_atomically(paths.report, enhance_report_json(context, result, models));
   if (!paths.plot.empty()) write_affinity_plot(paths.plot, result);
+  if (!paths.feedback.empty()) write_feedback(paths.feedback, *feedback);
+  if (!paths.feedback_plot.empty()) write_feedback_plot(paths.feedback_plot, *feedback);
 }
 
 }  // namespace dancepro::pipeline

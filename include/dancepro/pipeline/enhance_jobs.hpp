@@ -36,12 +36,13 @@ std::vector<EnhanceJob> jobs_from_folders(const std::filesystem::path& input_dir
 std::vector<EnhanceJob> jobs_from_list(const std::filesystem::path& list);
 
 // What is written for each job in the output folder: <name>.bvh and <name>.alignment.npy always,
-// and <name>.report.json, <name>.affinity.<format> on request.
+// and <name>.report.json, <name>.affinity.<format>, <name>.feedback.json on request.
 struct BatchOutputs {
   std::filesystem::path folder;
   bool reports = false;
   std::string plot_format;  // "", "svg" or "png"
   int decimals = 6;
+  bool feedbacks = false;
 };
 OutputPaths job_outputs(const BatchOutputs& outputs, const EnhanceJob& job);
 

@@ -1,7 +1,7 @@
 // The files `enhance` writes for one dance, each atomically (complete or absent): the BVH, and on
 // request the alignment (`--alignment-out`: float64 [frames], per output frame the fractional
-// input frame it shows — the form eval's TimeError compares with gt_index), the report and the
-// affinity plot.
+// input frame it shows — the form eval's TimeError compares with gt_index), the report, the
+// affinity plot, and the dancer's feedback and its picture (feedback.hpp).
 #pragma once
 
 #include <filesystem>
@@ -16,13 +16,16 @@ struct OutputPaths {
   std::filesystem::path alignment;  // empty: none
   std::filesystem::path report;     // empty: none
   std::filesystem::path plot;       // empty: none; .svg or .png
+  std::filesystem::path feedback;       // empty: none; JSON (feedback_json.hpp)
+  std::filesystem::path feedback_plot;  // empty: none; .svg (feedback_plot.hpp)
   int decimals = 6;                 // of the BVH's MOTION values
 };
 
-// Throws dancepro::Error for an output that is one of the inputs (never overwritten) or a plot
-// that is neither .svg nor .png, before anything is written.
+// Throws dancepro::Error for an output that is one of the inputs (never overwritten), a plot
+// that is neither .svg nor .png or a feedback plot that is not .svg, before anything is written.
 void check_outputs(const OutputPaths& paths, const std::filesystem::path& dance, const std::filesystem::path& song);
 
+// The feedback reads the dance (context.dance) again and is computed before anything is written.
 void write_outputs(const OutputPaths& paths, const ReportContext& context, const EnhanceResult& result,
                    const Models& models);
 

@@ -75,15 +75,15 @@ std::vector<LimbAmplitude> limb_amplitudes(const CanonicalTrack& input_performed
       interval.end = bounds[k + 1];
       interval.input_extent = limb_extent(in, interval.first, interval.end);
       interval.output_extent = limb_extent(enhanced, interval.first, interval.end);
-      if (interval.input_extent >= still && interval.output_extent >= still && interval.input_extent > 0)
+      if (interval.input_extent >= still && interval.input_extent > 0 && interval.output_extent > 0)
         interval.ratio = interval.output_extent / interval.input_extent;
       in_sum += interval.input_extent;
       out_sum += interval.output_extent;
       limb.intervals.push_back(interval);
     }
-    // Compared as mean extents per interval, so that `still` means the same as for one interval.
+    // The mean extent per interval against `still`, so that it means the same as for one interval.
     const auto n = static_cast<double>(limb.intervals.size());
-    if (n > 0 && in_sum / n >= still && out_sum / n >= still && in_sum > 0) limb.ratio = out_sum / in_sum;
+    if (n > 0 && in_sum / n >= still && in_sum > 0 && out_sum > 0) limb.ratio = out_sum / in_sum;
     out.push_back(std::move(limb));
   }
   return out;

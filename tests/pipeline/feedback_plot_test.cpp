@@ -18,7 +18,7 @@ namespace {
 std::vector<std::map<std::string, std::string>> svg_marks(const std::string& svg, const std::string& tag, const std::string& cls) {
   std::vector<std::map<std::string, std::string>> out;
   const std::regex element("<" + tag + " ([^>]*)/?>");
-  const std::regex attribute("([a-z-]+)=\"([^\"]*)\"");
+  const std::regex attribute("([a-z0-9-]+)=\"([^\"]*)\"");
   for (auto e = std::sregex_iterator(svg.begin(), svg.end(), element); e != std::sregex_iterator(); ++e) {
     const std::string body = (*e)[1];
     std::map<std::string, std::string> attributes;

@@ -29,7 +29,9 @@ const ProfessionalSet& professional_set() {
     ProfessionalSet s;
     const auto dir = test::output_dir("feedback_set");
     s.manifest = eval::read_amateur_manifest(testing::small_amateur_manifest(dir, 2), test::amateur_val_bvh_dir());
-    s.input = eval::load_dance_set(s.manifest, {.music_beats = true});
+    eval::DanceSetOptions options;
+    options.music_beats = true;
+    s.input = eval::load_dance_set(s.manifest, options);
     s.enhanced = s.input;
     for (eval::AmateurDanceData& dance : s.enhanced.amateurs) {
       dance.positions = s.input.professionals[dance.professional];

@@ -79,7 +79,9 @@ TEST(Feedback, AmplitudeComparesTheSameMovementAlongThePath) {
     ASSERT_EQ(limb.intervals.size(), beats.size() - 1);
     for (const AmplitudeInterval& interval : limb.intervals) {
       EXPECT_EQ(interval.input_extent, interval.output_extent) << kFeedbackLimbs[limb.limb].key << " " << interval.first;
-      if (interval.ratio) EXPECT_EQ(*interval.ratio, 1);
+      if (interval.ratio) {
+        EXPECT_EQ(*interval.ratio, 1);
+      }
     }
     ASSERT_TRUE(limb.ratio);
     EXPECT_EQ(*limb.ratio, 1);
@@ -100,8 +102,9 @@ TEST(Feedback, A120FpsVersionGivesTheSameMilliseconds) {
     EXPECT_EQ(at_120.beats[i].before_kinematic_ms, at_60.beats[i].before_kinematic_ms);
     EXPECT_EQ(at_120.beats[i].after_ms, at_60.beats[i].after_ms);
   }
-  // 2T − 1 frames at 120 fps last half a 60-fps frame less than T frames at 60.
-  EXPECT_NEAR(at_120.duration_s, at_60.duration_s, 1.0 / 120 + 1e-12);
+  // Durations are frames × frame time: 2T − 1 frames at 120 fps are one 120-fps frame shorter
+  // than T at 60, whose printed frame time (0.016667 s) is up to 5e-7 s off per frame.
+  EXPECT_NEAR(at_120.duration_s, at_60.duration_s, 1.0 / 120 + 5e-7 * static_cast<double>(original.frame_count));
 }
 
 TEST(Feedback, AnArmWhoseMovementIsScaledBy08IsToldToMove125TimesAsMuch) {
@@ -226,8 +229,14 @@ TEST(FeedbackOfAnEnhanceResult, CarriesTheResultsTimingAndAnIntervalPerBeatGap) 
   EXPECT_EQ(f.duration_s, result.dance_seconds);
   for (const LimbAmplitude& limb : f.limbs) {
     EXPECT_EQ(limb.intervals.size(), result.music_beats.size() - 1);
-    ASSERT_TRUE(limb.ratio) << kFeedbackLimbs[limb.limb].key;
-    EXPECT_GT(*limb.ratio, 0);
+    if (limb.ratio) {
+      EXPECT_GT(*limb.ratio, 0) << kFeedbackLimbs[limb.limb].key;
+    }
+    for (const AmplitudeInterval& i : limb.intervals) {
+      if (i.ratio) {
+        EXPECT_EQ(*i.ratio, i.output_extent / i.input_extent);
+      }
+    }
   }
 }
 

@@ -91,8 +91,13 @@ TEST(FeedbackTool, EnhanceRefusesBadFeedbackOutputsBeforeWritingAnything) {
 }
 
 TEST(FeedbackTool, ABatchWritesNameFeedbackJsonWithFeedbacks) {
-  EXPECT_EQ(job_outputs({.folder = "o", .feedbacks = true}, {.name = "a"}).feedback, fs::path("o/a.feedback.json"));
-  EXPECT_TRUE(job_outputs({.folder = "o"}, {.name = "a"}).feedback.empty());
+  BatchOutputs outputs;
+  outputs.folder = "o";
+  EnhanceJob job;
+  job.name = "a";
+  EXPECT_TRUE(job_outputs(outputs, job).feedback.empty());
+  outputs.feedbacks = true;
+  EXPECT_EQ(job_outputs(outputs, job).feedback, fs::path("o/a.feedback.json"));
 }
 
 TEST(FeedbackTool, EvalWritesAFilePerDanceAndTheSetSummary) {

@@ -98,6 +98,25 @@ TEST(LimbAmplitude, ALimbHeldStillInTheInputHasNoRatioThere) {
   EXPECT_EQ(*limbs[0].intervals[1].ratio, 1);
 }
 
+TEST(LimbAmplitude, AnEnhancedLimbThatBarelyMovesHasASmallRatio) {
+  // The dancer moves; the enhanced limb moves 1 % as much (a ratio, however small), or not at all
+  // (none: 0 is no ratio the file can carry).
+  std::vector<Eigen::Vector3d> moving, barely, frozen;
+  for (int t = 0; t < 20; ++t) {
+    moving.push_back({0, std::sin(t), -3});
+    barely.push_back({0, 0.01 * std::sin(t), -3});
+    frozen.push_back({0, 0, -3});
+  }
+  const std::vector<int> bounds = {0, 20};
+  const std::vector<LimbAmplitude> small = limb_amplitudes(standing_track(moving), standing_track(barely), bounds, 0.08);
+  ASSERT_TRUE(small[0].intervals[0].ratio);
+  EXPECT_NEAR(*small[0].intervals[0].ratio, 0.01, 0.01 * 8 * test::gamma_n(20, test::kFloat64Roundoff));
+  ASSERT_TRUE(small[0].ratio);
+  const std::vector<LimbAmplitude> none = limb_amplitudes(standing_track(moving), standing_track(frozen), bounds, 0.08);
+  EXPECT_FALSE(none[0].intervals[0].ratio);
+  EXPECT_FALSE(none[0].ratio);
+}
+
 TEST(LimbAmplitude, TracksOfDifferentLengthsOrBadBoundsAreErrors) {
   const CanonicalTrack a = standing_track(std::vector<Eigen::Vector3d>(10, Eigen::Vector3d::Zero()));
   const CanonicalTrack b = standing_track(std::vector<Eigen::Vector3d>(11, Eigen::Vector3d::Zero()));

@@ -33,8 +33,8 @@ namespace dancepro::pipeline {
 inline constexpr double kToleranceMs = 50;  // "on the beat": within ±50 ms (3 frames at 60 fps)
 inline constexpr int kPassageMinBeats = 2;  // one beat off is a slip, two in a row a passage
 inline constexpr int kMaxPassages = 3;
-// A limb whose extent over a beat is below 1 % of the leg length (≈ 8 mm on an adult) is held
-// still there: a ratio of such movements would be noise.
+// A limb whose input extent over a beat is below 1 % of the leg length (≈ 8 mm on an adult) is
+// held still there: a ratio over such a movement would be noise.
 inline constexpr double kStillFraction = 0.01;
 
 struct FeedbackBeat {

@@ -56,21 +56,23 @@ double leg_length(const CanonicalTrack& track);
 struct AmplitudeInterval {
   int first = 0, end = 0;             // 60-fps music frames [first, end)
   double input_extent = 0, output_extent = 0;
-  std::optional<double> ratio;        // output / input; none where either extent is below `still`
+  // output / input; none where the input's extent is below `still` (a ratio of noise) or the
+  // output does not move at all (0 is no ratio the file can carry).
+  std::optional<double> ratio;
 };
 
 struct LimbAmplitude {
   int limb = 0;                       // index into kFeedbackLimbs
   // Σ output extents / Σ input extents over the intervals (the ratio of the mean extents per
-  // interval); none where either mean extent is below `still`.
+  // interval); none where the input's mean extent is below `still` or the output never moves.
   std::optional<double> ratio;
   std::vector<AmplitudeInterval> intervals;
 };
 
 // Per limb, per interval [bounds[k], bounds[k+1]) of frames of `input_performed` (the input at
 // m̂(j) for each music frame j: track_at_frames) and `output` (music frames), both at one rate and
-// of equal length. `still`: the extent in the dance's units below which a limb counts as held
-// still (no ratio). Throws dancepro::Error for tracks of different lengths or bounds that are not
+// of equal length. `still`: the input's extent in the dance's units below which the limb counts
+// as held still (no ratio). Throws dancepro::Error for tracks of different lengths or bounds that are not
 // ascending within them.
 std::vector<LimbAmplitude> limb_amplitudes(const CanonicalTrack& input_performed, const CanonicalTrack& output,
                                            std::span<const int> bounds, double still);

@@ -69,14 +69,6 @@ struct Request {
   int threads = 0, jobs = 1, decimals = 6;
 };
 
-EnhanceMode parse_mode(const std::string& mode) {
-  static const std::map<std::string, EnhanceMode> modes = {
-      {"full", EnhanceMode::Full}, {"align", EnhanceMode::Align}, {"spatial", EnhanceMode::Spatial}};
-  const auto it = modes.find(mode);
-  if (it == modes.end()) throw Error("--mode: expected full, align or spatial, got '" + mode + "'");
-  return it->second;
-}
-
 Enhancer make_enhancer(const Request& r, const c10::Device& device) {
   const fs::path dir = r.model_dir.empty() ? default_model_dir() : fs::path(r.model_dir);
   Models models = load_models(dir, needs_alignment(r.options.mode), needs_enhancement(r.options.mode), device);
@@ -148,6 +140,9 @@ int main(int argc, char** argv) {
   app.add_option("--skeleton", r.options.rig.skeleton, "joint map: auto, a preset name, or MAP.yaml")->capture_default_str();
   app.add_option("--up", r.options.rig.up, "the file's up axis: auto, y, z, x, -y, -z, -x")->capture_default_str();
   app.add_option("--units", r.options.rig.units, "the file's units: auto, m, cm, mm, in, ft")->capture_default_str();
+  app.add_option("--band", r.options.band_s,
+                 "seconds the alignment may move a frame from where it is danced (a band of DTW; 0: unlimited)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_flag("--foot-lock", r.options.foot_lock, "foot-skate cleanup: hold the feet where they stand");
   app.add_option("--alignment-out", r.alignment_out, "also write F.npy: per output frame, the fractional input frame it shows");
   app.add_option("--report", r.report, "also write F.json: inputs, models, settings, skeleton, timings, beats");

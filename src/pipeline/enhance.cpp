@@ -163,6 +163,18 @@ const char* mode_name(EnhanceMode mode) {
   return "full";
 }
 
+EnhanceMode parse_mode(const std::string& name) {
+  for (const EnhanceMode mode : {EnhanceMode::Full, EnhanceMode::Align, EnhanceMode::Spatial})
+    if (name == mode_name(mode)) return mode;
+  throw Error("--mode: expected full, align or spatial, got '" + name + "'");
+}
+
+// The band in 60-fps frames; a band narrower than one frame would allow only the diagonal.
+int band_frames(double band_s) {
+  if (!(band_s >= 0) || !std::isfinite(band_s)) throw Error("--band: expected seconds ≥ 0, got " + std::to_string(band_s));
+  return band_s == 0 ? 0 : std::max(1, static_cast<int>(std::lround(band_s * kNetworkFps)));
+}
+
 bool needs_alignment(EnhanceMode mode) { return mode != EnhanceMode::Spatial; }
 bool needs_enhancement(EnhanceMode mode) { return mode != EnhanceMode::Align; }
 
@@ -209,7 +221,9 @@ EnhanceResult Enhancer::enhance(const motion::BvhFile& dance, const std::string&
     nn::AlignNet net = models_.align->net;
     train::AlignmentPrediction prediction =
         train::predict_alignment(net, motion_input, clip.features, frames, device_, bf16_,
-                                 train::parse_dtw_place("auto", device_), options.keep_affinity);
+                                 {.dtw = train::parse_dtw_place("auto", device_),
+                                  .band_frames = band_frames(options.band_s),
+                                  .keep_affinity = options.keep_affinity});
     result.path = std::move(prediction.path);
     result.affinity = prediction.affinity;
   } else {

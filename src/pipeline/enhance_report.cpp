@@ -75,6 +75,7 @@ std::string enhance_report_json(const ReportContext& context, const EnhanceResul
                   {"music_preset", models.music_preset}}},
       {"config", {{"mode", mode_name(context.options.mode)},
                   {"music_offset_s", context.options.music_offset_s},
+                  {"band_s", context.options.band_s},
                   {"skeleton", context.options.rig.skeleton},
                   {"up", context.options.rig.up},
                   {"units", context.options.rig.units},

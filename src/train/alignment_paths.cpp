@@ -30,7 +30,8 @@ std::vector<align::Path> predict_paths(nn::AlignNet& net, const data::TrainingSe
   for_each_copy(set, label, [&](int e) {
     const int professional = set.dances.amateurs[e].professional;
     paths.push_back(
-        predict_alignment(net, set.motion_features[e], set.music[professional], set.frames(e), device, bf16, dtw).path);
+        predict_alignment(net, set.motion_features[e], set.music[professional], set.frames(e), device, bf16, {.dtw = dtw})
+            .path);
   });
   return paths;
 }

@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include "dancepro/align/band.hpp"
 #include "dancepro/align/dtw.hpp"
 #include "dancepro/data/dance_set.hpp"
 #include "dancepro/io/error.hpp"
@@ -33,10 +34,12 @@ torch::Tensor padding_mask(int frames, int total) {
   return padding;
 }
 
-align::Path cpu_path(const torch::Tensor& block) {
+align::Path cpu_path(const torch::Tensor& block, int band_frames) {
   const torch::Tensor cost = block.to(torch::kFloat32).cpu().contiguous();
   const Eigen::Map<const align::CostMatrix<float>> map(cost.data_ptr<float>(), cost.size(0), cost.size(1));
-  return align::dtw(map).path;
+  align::DtwOptions options;
+  if (band_frames > 0) options.band = align::square_band(band_frames);
+  return align::dtw(map, options).path;
 }
 
 #ifdef DANCEPRO_WITH_CUDA
@@ -127,16 +130,18 @@ torch::Tensor predict_affinity(nn::AlignNet& net, std::span<const float> motion_
 
 AlignmentPrediction predict_alignment(nn::AlignNet& net, std::span<const float> motion_features,
                                       std::span<const float> music, int frames, const c10::Device& device,
-                                      bool bf16, DtwPlace dtw, bool keep_affinity) {
+                                      bool bf16, const PathOptions& options) {
+  if (options.band_frames < 0) throw Error("alignment: a DTW band is at least 0 frames wide");
   const torch::Tensor block = predict_affinity(net, motion_features, music, frames, device, bf16);
   AlignmentPrediction prediction;
 #ifdef DANCEPRO_WITH_CUDA
-  prediction.path = dtw == DtwPlace::Cuda ? cuda_path(block) : cpu_path(block);
+  // The GPU kernel takes whole matrices; a banded path is computed on the host.
+  prediction.path = options.dtw == DtwPlace::Cuda && options.band_frames == 0 ? cuda_path(block)
+                                                                              : cpu_path(block, options.band_frames);
 #else
-  (void)dtw;
-  prediction.path = cpu_path(block);
+  prediction.path = cpu_path(block, options.band_frames);
 #endif
-  if (keep_affinity) prediction.affinity = block.to(torch::kFloat32).cpu().contiguous();
+  if (options.keep_affinity) prediction.affinity = block.to(torch::kFloat32).cpu().contiguous();
   return prediction;
 }
 

@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <functional>
+#include <ostream>
+#include <string>
 
 #include "dancepro/motion/motion.hpp"
 #include "dancepro/pipeline/enhance.hpp"
@@ -27,6 +29,9 @@ struct DancerFile {
   std::function<motion::BvhFile(const motion::BvhFile&)> make;
   std::string map;  // the preset `auto` must choose
 };
+
+// gtest names the parameter in each test's listing (ctest shows it): the file's name, not its bytes.
+void PrintTo(const DancerFile& file, std::ostream* os) { *os << file.name; }
 
 std::vector<DancerFile> dancer_files() {
   return {

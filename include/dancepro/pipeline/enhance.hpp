@@ -42,6 +42,8 @@ namespace dancepro::pipeline {
 enum class EnhanceMode { Full, Align, Spatial };
 // "full", "align", "spatial".
 const char* mode_name(EnhanceMode mode);
+// "full", "align" or "spatial"; throws dancepro::Error (naming --mode) for anything else.
+EnhanceMode parse_mode(const std::string& name);
 // Whether a mode needs the alignment network and the enhancement network.
 bool needs_alignment(EnhanceMode mode);
 bool needs_enhancement(EnhanceMode mode);
@@ -51,6 +53,9 @@ inline constexpr double kNetworkFps = 60;  // the rate the networks were trained
 struct EnhanceOptions {
   EnhanceMode mode = EnhanceMode::Full;
   double music_offset_s = 0;   // where in the song the dance starts, seconds ≥ 0
+  // How far (seconds) the path may stray from the dance's own timing: a Sakoe–Chiba band of
+  // DTW; 0 leaves it free, as the authors' DTW does.
+  double band_s = 0;
   motion::RigOptions rig;      // skeleton map, up axis, units
   bool foot_lock = false;      // foot-skate cleanup of the output (motion/foot_lock.hpp)
   bool keep_affinity = false;  // keep the normalised affinity in the result (for a plot)

@@ -46,9 +46,17 @@ struct AlignmentPrediction {
 torch::Tensor predict_affinity(nn::AlignNet& net, std::span<const float> motion_features, std::span<const float> music,
                                int frames, const c10::Device& device, bool bf16);
 
+struct PathOptions {
+  DtwPlace dtw = DtwPlace::Cpu;
+  // A Sakoe–Chiba band: the path keeps |i − j| ≤ band_frames (DTW on the host then); 0 lets it
+  // visit every cell, as the authors' DTW does.
+  int band_frames = 0;
+  bool keep_affinity = false;
+};
+
 AlignmentPrediction predict_alignment(nn::AlignNet& net, std::span<const float> motion_features,
                                       std::span<const float> music, int frames, const c10::Device& device,
-                                      bool bf16, DtwPlace dtw, bool keep_affinity = false);
+                                      bool bf16, const PathOptions& options);
 
 // The enhancement network's output for `directions` (frames × 60) warped by `alignment` (a
 // frames × frames W, rows amateur frames; identity_padding as in data::BatchRequest): frames × 60,

@@ -6,8 +6,10 @@
 #include <chrono>
 #include <cmath>
 
+#include "dancepro/align/best_match.hpp"
 #include "dancepro/align/path.hpp"
 #include "dancepro/audio/music_features.hpp"
+#include "dancepro/data/alignment.hpp"
 #include "dancepro/data/music_features.hpp"
 #include "dancepro/data/network_inputs.hpp"
 #include "dancepro/eval/beat_align.hpp"
@@ -178,6 +180,14 @@ int band_frames(double band_s) {
 bool needs_alignment(EnhanceMode mode) { return mode != EnhanceMode::Spatial; }
 bool needs_enhancement(EnhanceMode mode) { return mode != EnhanceMode::Align; }
 
+// How a run warps the dance: --mode align always by the DTW path, --mode spatial never, --mode
+// full as the enhancement network was trained (its model.alignment).
+nn::EnhanceAlignment warp_of(const Models& models, EnhanceMode mode) {
+  if (mode == EnhanceMode::Spatial) return nn::EnhanceAlignment::None;
+  if (mode == EnhanceMode::Align || !models.enhance) return nn::EnhanceAlignment::Dtw;
+  return nn::enhance_alignment(models.enhance->config);
+}
+
 Enhancer::Enhancer(Models models, const c10::Device& device, bool bf16)
     : models_(std::move(models)), device_(device), bf16_(bf16) {}
 
@@ -216,28 +226,44 @@ EnhanceResult Enhancer::enhance(const motion::BvhFile& dance, const std::string&
   result.tempo_bpm = clip.tempo_bpm;
   clock.lap("music features and beats");
 
-  // 3. The alignment.
-  if (needs_alignment(options.mode)) {
-    nn::AlignNet net = models_.align->net;
-    train::AlignmentPrediction prediction =
-        train::predict_alignment(net, motion_input, clip.features, frames, device_, bf16_,
-                                 {.dtw = train::parse_dtw_place("auto", device_),
-                                  .band_frames = band_frames(options.band_s),
-                                  .keep_affinity = options.keep_affinity});
-    result.path = std::move(prediction.path);
-    result.affinity = prediction.affinity;
-  } else {
+  // 3. The alignment, as the enhancement network was trained to be warped (`model.alignment`:
+  //    the paper's Table 2 variants keep their own at inference): the DTW path of the alignment
+  //    network's affinity; per music frame its best match (W/O DTW: no path, the matches may go
+  //    back and forth); or none (W/O Alignment, and --mode spatial: the dance keeps its timing).
+  const nn::EnhanceAlignment warp = warp_of(models_, options.mode);
+  data::SparseAlignment network_warp;
+  if (warp == nn::EnhanceAlignment::None) {
     for (int i = 0; i < frames; ++i) result.path.push_back({i, i});
+  } else {
+    nn::AlignNet net = models_.align->net;
+    const train::PathOptions path_options{.dtw = train::parse_dtw_place("auto", device_),
+                                          .band_frames = band_frames(options.band_s),
+                                          .keep_affinity = options.keep_affinity};
+    if (warp == nn::EnhanceAlignment::Dtw) {
+      train::AlignmentPrediction prediction =
+          train::predict_alignment(net, motion_input, clip.features, frames, device_, bf16_, path_options);
+      result.path = std::move(prediction.path);
+      result.affinity = prediction.affinity;
+    } else {
+      const torch::Tensor affinity =
+          train::predict_affinity(net, motion_input, clip.features, frames, device_, bf16_).cpu().contiguous();
+      const Eigen::Map<const align::CostMatrix<float>> cost(affinity.data_ptr<float>(), frames, frames);
+      const std::vector<std::int64_t> matches = align::best_row_per_column(cost);
+      for (int j = 0; j < frames; ++j) result.path.push_back({static_cast<int>(matches[j]), j});
+      result.matched.assign(matches.begin(), matches.end());
+      network_warp = data::best_match_alignment(matches, frames);
+      if (options.keep_affinity) result.affinity = affinity;
+    }
   }
-  result.matched = align::mean_row_per_column(result.path, frames, frames);
+  if (warp != nn::EnhanceAlignment::BestMatch) result.matched = align::mean_row_per_column(result.path, frames, frames);
   clock.lap("alignment (networks and DTW)");
 
   // 4. The enhancement network, in music time.
   std::vector<Eigen::Vector3d> directions;
   if (needs_enhancement(options.mode)) {
     nn::EnhanceNet net = models_.enhance->net;
-    directions = unit_directions(train::enhance_directions(net, arrays.directions, frames,
-                                                           data::path_alignment(result.path, frames),
+    if (warp != nn::EnhanceAlignment::BestMatch) network_warp = data::path_alignment(result.path, frames);
+    directions = unit_directions(train::enhance_directions(net, arrays.directions, frames, network_warp,
                                                            /*identity_padding=*/true, device_, bf16_));
   }
   clock.lap("enhancement network");

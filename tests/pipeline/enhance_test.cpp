@@ -3,7 +3,9 @@
 #include "dancepro/pipeline/enhance.hpp"
 
 #include <gtest/gtest.h>
+#include <torch/torch.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "dancepro/eval/pose_error.hpp"
@@ -82,6 +84,65 @@ TEST(Enhance, AlignModeShowsTheInputsPosesRetimed) {
   double shift = 0;
   for (std::size_t i = 0; i < result.alignment.size(); ++i) shift += std::abs(result.alignment[i] - static_cast<double>(i));
   EXPECT_GT(shift / static_cast<double>(result.alignment.size()), 1.0);
+}
+
+double largest_shift(const EnhanceResult& result) {
+  double largest = 0;
+  for (std::size_t i = 0; i < result.alignment.size(); ++i)
+    largest = std::max(largest, std::abs(result.alignment[i] - static_cast<double>(i)));
+  return largest;
+}
+
+TEST(Enhance, TheBandBoundsHowFarTheAlignmentMovesAFrame) {
+  const motion::BvhFile& input = val_inputs().bvh;  // 60 fps: output frames are network frames
+  EnhanceOptions options;
+  options.mode = EnhanceMode::Align;
+  const double free_shift = largest_shift(shipped_enhancer().enhance(input, "dance.bvh", val_inputs().song, "song.mp3", options));
+  // Half the free path's largest shift, so that the band has something to bound.
+  const int band = static_cast<int>(free_shift / 2);
+  ASSERT_GE(band, 2) << "the free path hardly moves; this dance cannot test the band";
+  options.band_s = band / kNetworkFps;
+  const double banded_shift = largest_shift(shipped_enhancer().enhance(input, "dance.bvh", val_inputs().song, "song.mp3", options));
+  // Every cell of a column is within the band, so is their mean (exact in float64 for these sizes).
+  EXPECT_LE(banded_shift, band);
+  EXPECT_GT(banded_shift, 0);
+  options.band_s = -1;
+  EXPECT_THROW(shipped_enhancer().enhance(input, "dance.bvh", val_inputs().song, "song.mp3", options), Error);
+}
+
+// The shipped networks with the enhancement network's `model.alignment` set to `kind`, as an
+// ablation's model file says it (the weights do not matter for how the dance is warped).
+Enhancer variant_enhancer(const std::string& kind) {
+  Models models = load_models(default_model_dir(), true, true, c10::Device(c10::kCPU));
+  models.enhance->config.alignment = kind;
+  return Enhancer(std::move(models), c10::Device(c10::kCPU));
+}
+
+TEST(Enhance, AModelTrainedWithoutAlignmentKeepsTheDancesTiming) {
+  const EnhanceResult result =
+      variant_enhancer("none").enhance(val_inputs().bvh, "dance.bvh", val_inputs().song, "song.mp3", {});
+  for (std::size_t i = 0; i < result.alignment.size(); ++i) ASSERT_EQ(result.alignment[i], static_cast<double>(i));
+}
+
+TEST(Enhance, AModelTrainedWithoutDtwIsWarpedByEachMusicFramesBestMatch) {
+  EnhanceOptions options;
+  options.keep_affinity = true;
+  const EnhanceResult result =
+      variant_enhancer("best_match").enhance(val_inputs().bvh, "dance.bvh", val_inputs().song, "song.mp3", options);
+  const torch::Tensor& affinity = result.affinity;
+  ASSERT_TRUE(affinity.defined());
+  const int frames = result.network_frames;
+  bool backwards = false;
+  for (int j = 0; j < frames; ++j) {
+    // The frame shown is a whole frame of the column's smallest affinity distance.
+    const auto column = affinity.select(1, j);
+    ASSERT_EQ(result.matched[j], std::floor(result.matched[j])) << "music frame " << j;
+    ASSERT_EQ(column[static_cast<std::int64_t>(result.matched[j])].item<float>(), column.min().item<float>())
+        << "music frame " << j;
+    if (j > 0 && result.matched[j] < result.matched[j - 1]) backwards = true;
+  }
+  // Not a DTW path in disguise: somewhere the matches go back in time.
+  EXPECT_TRUE(backwards);
 }
 
 TEST(Enhance, SpatialModeKeepsTheTimingAndChangesThePoses) {

@@ -70,7 +70,9 @@ struct EnhanceResult {
   motion::BvhFile bvh;           // the output: the input's hierarchy, channels and frame time
   motion::CanonicalRig rig;
   int network_frames = 0;        // the dance at 60 fps
-  align::Path path;              // 60-fps frames: rows input, columns music (identity in Spatial mode)
+  // 60-fps frames: rows input, columns music (identity in Spatial mode and for a model trained
+  // without alignment; one cell per column, not a DTW path, for a model trained without DTW).
+  align::Path path;
   std::vector<double> matched;   // m̂ per 60-fps music frame: the fractional 60-fps input frame performed
   // Per output frame (input rate), the fractional input frame it shows: `--alignment-out`.
   std::vector<double> alignment;

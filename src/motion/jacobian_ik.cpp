@@ -2,12 +2,12 @@
 #include "dancepro/motion/jacobian_ik.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <numbers>
 #include <thread>
 
 #include "dancepro/io/error.hpp"
+#include "dancepro/io/parallel_for.hpp"
 #include "dancepro/motion/rotations.hpp"
 
 namespace dancepro::motion {
@@ -258,19 +258,12 @@ Motion jacobian_ik(const Motion& initial, std::span<const Eigen::Vector3d> targe
   }
   Motion out = initial;
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, std::max(1, initial.frames));
-  std::atomic<int> next{0};
-  auto work = [&] {
-    IkWorkspace workspace(initial.skeleton);
-    for (int t = next++; t < initial.frames; t = next++) {
-      solve_frame(workspace, targets.subspan(t * joints, joints), initial.root_positions[t],
-                  out.frame(t), settings);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
-  work();
-  for (std::thread& thread : pool) thread.join();
+  io::parallel_for_with(
+      static_cast<std::size_t>(initial.frames), threads, [&] { return IkWorkspace(initial.skeleton); },
+      [&](IkWorkspace& workspace, std::size_t frame) {
+        const int t = static_cast<int>(frame);
+        solve_frame(workspace, targets.subspan(t * joints, joints), initial.root_positions[t], out.frame(t), settings);
+      });
   return out;
 }
 

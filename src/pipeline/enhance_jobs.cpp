@@ -1,16 +1,15 @@
 #include "dancepro/pipeline/enhance_jobs.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "dancepro/io/error.hpp"
+#include "dancepro/io/parallel_for.hpp"
 
 namespace dancepro::pipeline {
 namespace {
@@ -123,42 +122,35 @@ std::vector<JobOutcome> run_jobs(const Enhancer& enhancer, std::span<const Enhan
                                  const EnhanceOptions& options, const BatchOutputs& outputs, const ReportContext& context,
                                  int workers, const std::function<void(const JobOutcome&)>& done) {
   std::vector<JobOutcome> outcomes(jobs.size());
-  std::atomic<std::size_t> next{0};
   std::mutex report;
-  const auto work = [&] {
-    for (std::size_t i; (i = next++) < jobs.size();) {
-      const EnhanceJob& job = jobs[i];
-      JobOutcome& outcome = outcomes[i];
-      outcome.job = job;
-      const auto start = std::chrono::steady_clock::now();
-      try {
-        if (!job.problem.empty()) throw Error(job.dance.string(), job.problem);
-        EnhanceOptions own = options;
-        own.music_offset_s = job.music_offset_s;
-        const EnhanceResult result =
-            enhance_to_files(enhancer, job.dance, job.song, own, job_outputs(outputs, job), context).result;
-        outcome.ok = true;
-        outcome.frames = result.bvh.frame_count;
-        outcome.fps = result.bvh.fps();
-        outcome.retiming = retiming_summary(result);
-        outcome.before = summarize_timing(result.beats, TimingColumn::Before);
-        outcome.after = summarize_timing(result.beats, TimingColumn::After);
-      } catch (const Error& e) {
-        outcome.error = e.file().empty() ? e.message()
-                                         : e.file() + (e.line() > 0 ? ":" + std::to_string(e.line()) : "") + ": " + e.message();
-      } catch (const std::exception& e) {
-        outcome.error = job.dance.string() + ": internal error: " + e.what();
-      }
-      outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const std::lock_guard lock(report);
-      done(outcome);
+  // Each job catches its own failure: the batch goes on and the table reports it.
+  io::parallel_for(jobs.size(), workers, [&](std::size_t i) {
+    const EnhanceJob& job = jobs[i];
+    JobOutcome& outcome = outcomes[i];
+    outcome.job = job;
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      if (!job.problem.empty()) throw Error(job.dance.string(), job.problem);
+      EnhanceOptions own = options;
+      own.music_offset_s = job.music_offset_s;
+      const EnhanceResult result =
+          enhance_to_files(enhancer, job.dance, job.song, own, job_outputs(outputs, job), context).result;
+      outcome.ok = true;
+      outcome.frames = result.bvh.frame_count;
+      outcome.fps = result.bvh.fps();
+      outcome.retiming = retiming_summary(result);
+      outcome.before = summarize_timing(result.beats, TimingColumn::Before);
+      outcome.after = summarize_timing(result.beats, TimingColumn::After);
+    } catch (const Error& e) {
+      outcome.error = e.file().empty() ? e.message()
+                                       : e.file() + (e.line() > 0 ? ":" + std::to_string(e.line()) : "") + ": " + e.message();
+    } catch (const std::exception& e) {
+      outcome.error = job.dance.string() + ": internal error: " + e.what();
     }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < std::clamp<int>(workers, 1, static_cast<int>(std::max<std::size_t>(jobs.size(), 1))); ++w)
-    pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+    outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::lock_guard lock(report);
+    done(outcome);
+  });
   return outcomes;
 }
 

@@ -9,4 +9,5 @@ dancepro_test_suite(io SOURCES
   utf8_test.cpp
   base64_test.cpp
   gzip_test.cpp
+  parallel_for_test.cpp
 )

@@ -71,6 +71,20 @@ if(DANCEPRO_WITH_TORCH)
   target_include_directories(dancepro_torch_deps SYSTEM INTERFACE ${TORCH_INCLUDE_DIRS})
   separate_arguments(_torch_flags UNIX_COMMAND "${TORCH_CXX_FLAGS}")
   target_compile_options(dancepro_torch_deps INTERFACE ${_torch_flags})
+  # Data-parallel training (src/train/distributed.cpp) includes c10d's ProcessGroupNCCL.hpp, which
+  # includes nccl.h: the PyTorch wheel's NCCL ships it in site-packages/nvidia/…/include, beside
+  # torch, not in TORCH_INCLUDE_DIRS. Without it the CUDA build trains data-parallel on no GPU.
+  if(DANCEPRO_WITH_CUDA)
+    execute_process(
+      COMMAND python3 -c "import pathlib, torch; r = pathlib.Path(torch.__file__).parents[1] / 'nvidia'; print(next((str(p.parent) for p in sorted(r.rglob('nccl.h'))), ''))"
+      OUTPUT_VARIABLE _nccl_include OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    find_path(DANCEPRO_NCCL_INCLUDE_DIR nccl.h HINTS ${_nccl_include} ${CUDAToolkit_INCLUDE_DIRS})
+    if(DANCEPRO_NCCL_INCLUDE_DIR)
+      target_include_directories(dancepro_torch_deps SYSTEM INTERFACE ${DANCEPRO_NCCL_INCLUDE_DIR})
+    else()
+      message(WARNING "nccl.h not found: data-parallel training on CUDA is not built (set DANCEPRO_NCCL_INCLUDE_DIR)")
+    endif()
+  endif()
 endif()
 
 if(DANCEPRO_BUILD_TESTS)

@@ -3,15 +3,18 @@ target_sources(dancepro_torch PRIVATE
   align_training.cpp
   alignment_paths.cpp
   autocast.cpp
-  batch_prefetcher.cpp
+  batch_shard.cpp
   checkpoint.cpp
   dance_inference.cpp
+  distributed.cpp
   enhance_training.cpp
   epoch_loop.cpp
   finetune_cells.cpp
+  gradient_reducer.cpp
   layout_losses.cpp
   metrics_log.cpp
   model_export.cpp
+  process_launcher.cpp
   run_directory.cpp
   run_setup.cpp
   training_config.cpp

@@ -24,9 +24,7 @@ void set_generator_state(at::Generator& generator, const at::Tensor& state) {
   generator.set_state(state.cpu());  // generator states are CPU byte tensors on every device
 }
 
-torch::serialize::InputArchive open(const std::filesystem::path& path, const c10::Device& device) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string(), "cannot open the checkpoint");
+torch::serialize::InputArchive open(std::istream& in, const std::filesystem::path& path, const c10::Device& device) {
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(in, device);
@@ -38,6 +36,12 @@ torch::serialize::InputArchive open(const std::filesystem::path& path, const c10
     throw Error(path.string(), std::string("unreadable checkpoint: ") + e.what_without_backtrace());
   }
   return archive;
+}
+
+torch::serialize::InputArchive open(const std::filesystem::path& path, const c10::Device& device) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path.string(), "cannot open the checkpoint");
+  return open(in, path, device);
 }
 
 std::string read_string(torch::serialize::InputArchive& archive, const std::string& key) {
@@ -90,11 +94,11 @@ void save_checkpoint(const std::filesystem::path& path, const torch::nn::Module&
   file.commit();
 }
 
-TrainingProgress load_checkpoint(const std::filesystem::path& path, torch::nn::Module& model,
-                                 torch::optim::Optimizer& optimizer,
-                                 std::span<const NamedGenerator> generators,
-                                 const c10::Device& device) {
-  torch::serialize::InputArchive archive = open(path, device);
+namespace {
+
+TrainingProgress restore(torch::serialize::InputArchive& archive, const std::filesystem::path& path,
+                         torch::nn::Module& model, torch::optim::Optimizer& optimizer,
+                         std::span<const NamedGenerator> generators) {
   TrainingProgress progress;
   try {
     progress.stage = read_string(archive, "progress.stage");
@@ -140,6 +144,24 @@ TrainingProgress load_checkpoint(const std::filesystem::path& path, torch::nn::M
                                    e.what_without_backtrace());
   }
   return progress;
+}
+
+}  // namespace
+
+TrainingProgress load_checkpoint(const std::filesystem::path& path, torch::nn::Module& model,
+                                 torch::optim::Optimizer& optimizer,
+                                 std::span<const NamedGenerator> generators,
+                                 const c10::Device& device) {
+  torch::serialize::InputArchive archive = open(path, device);
+  return restore(archive, path, model, optimizer, generators);
+}
+
+TrainingProgress load_checkpoint_bytes(const std::string& bytes, const std::filesystem::path& path,
+                                       torch::nn::Module& model, torch::optim::Optimizer& optimizer,
+                                       std::span<const NamedGenerator> generators, const c10::Device& device) {
+  std::istringstream in(bytes);
+  torch::serialize::InputArchive archive = open(in, path, device);
+  return restore(archive, path, model, optimizer, generators);
 }
 
 std::string checkpoint_config(const std::filesystem::path& path) {

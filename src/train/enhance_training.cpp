@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <vector>
 
 #include "dancepro/data/batch.hpp"
 #include "dancepro/io/error.hpp"
@@ -13,6 +14,8 @@
 #include "dancepro/train/alignment_paths.hpp"
 #include "dancepro/train/autocast.hpp"
 #include "dancepro/train/batch_prefetcher.hpp"
+#include "dancepro/train/batch_shard.hpp"
+#include "dancepro/train/gradient_reducer.hpp"
 #include "dancepro/train/finetune_cells.hpp"
 #include "dancepro/train/layout_losses.hpp"
 #include "dancepro/train/run_setup.hpp"
@@ -33,14 +36,17 @@ const char* method_name(nn::EnhanceAlignment kind) {
 }  // namespace
 
 LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string& config_yaml,
-                          const RunDirectory& run, bool resume) {
+                          const RunDirectory& run, bool resume, Communicator* communicator) {
   const auto started = std::chrono::steady_clock::now();  // time_limit_s counts loading too
   validate(config);
+  const bool leader = communicator == nullptr || communicator->leader();
+  const int rank = communicator ? communicator->rank() : 0, world = communicator ? communicator->world_size() : 1;
   // Everything a start can fail on is checked before the run directory exists or anything is
   // printed (begin_run): the device, the data, the alignment network, the checkpoint.
   StartReport report;
-  const c10::Device device = start_training(config.training, report);
-  const StageData data = load_stage_data(config.data, config.training.threads, report);
+  const c10::Device device = start_training(rank_schedule(config.training, communicator), report);
+  const StageData data = load_stage_data(config.data, config.training.threads, report, /*with_val=*/leader);
+  if (communicator) report.push_back(data_parallel_line(*communicator, config.training.batch_size));
   const auto& schedule = config.training;
   const nn::EnhanceAlignment kind = nn::enhance_alignment(config.model);
   const std::string method = method_name(kind);
@@ -48,6 +54,8 @@ LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string
   nn::EnhanceNet net(config.model);
   net->to(device);
   const auto optimiser = make_optimiser(net->parameters(), config.optimiser);
+  std::optional<GradientReducer> reducer;
+  if (communicator) reducer.emplace(net->parameters(), *communicator);
 
   // The alignment network, for the pipeline's validation and for fine-tuning (not for W/O
   // Alignment, which warps by the identity throughout).
@@ -64,15 +72,19 @@ LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string
   context.schedule = schedule;
   context.save_model = [&] { nn::save_enhance_net(net, config.model, run.model()); };
   context.started = started;
+  context.communicator = communicator;
 
-  // A new run (or one resumed before its first checkpoint) may start from a model's weights.
-  if (!config.training.init_model.empty() && !(resume && std::filesystem::exists(run.last_checkpoint())))
+  // A new run (or one resumed before its first checkpoint) may start from a model's weights
+  // (rank 0 reads them; restore_progress gives them to the others).
+  if (leader && !config.training.init_model.empty() && !(resume && std::filesystem::exists(run.last_checkpoint())))
     init_from_model(*net, config.training.init_model, "enhance", report);
   MetricsLog log(run.metrics());
   TrainingProgress progress = restore_progress(context, "enhance", resume, device, log, report);
   apply_optimiser_config(*optimiser, config.optimiser);
-  check_model_will_exist(progress, schedule.epochs + config.finetune.epochs, run);
-  begin_run(run, config_yaml, resume, report);
+  if (leader) {
+    check_model_will_exist(progress, schedule.epochs + config.finetune.epochs, run);
+    begin_run(run, config_yaml, resume, report);
+  }
 
   // The pipeline's alignments of the val copies: what the network is scored through.
   std::vector<data::SparseAlignment> val_pipeline;
@@ -102,6 +114,7 @@ LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string
       kind == nn::EnhanceAlignment::None ? identity_alignments(data.train) : std::vector<data::SparseAlignment>{};
   std::vector<data::SparseAlignment> train_finetune;
   // One prefetcher per stage: the same (epoch, batch) differs between them (alignment, padding).
+  // Each rank makes its slice of the single-process run's batch (batch_shard.hpp).
   const auto make_batches = [&, batch_threads = device.is_cuda() ? 8 : 1](bool finetuning) {
     return [&, batch_threads, finetuning](std::int64_t epoch, std::int64_t b) {
       const data::BatchPlan plan = data::plan_batch(data.train, static_cast<std::uint64_t>(schedule.seed), epoch, b, batching,
@@ -111,30 +124,44 @@ LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string
       data::BatchRequest request = data::enhance_request(plan.padded_length, factor, identity_padding);
       request.threads = batch_threads;
       const std::vector<data::SparseAlignment>& alignments = finetuning ? train_finetune : train_identity;
-      return data::make_batch(data.train, plan.examples, plan.windows, request, alignments);
+      return make_shard_batch(data.train, plan, rank, world, request, alignments);
     };
   };
 
-  const auto train_batch = [&](const data::Batch& batch) -> NamedValues {
-    const torch::Tensor padding = batch.padding.to(device);
-    const torch::Tensor target = batch.professional_directions.to(device);
+  const auto train_batch = [&](const ShardBatch& item) -> NamedValues {
+    const data::Batch& batch = item.batch;
     optimiser->zero_grad();
-    torch::Tensor rec, vel;
-    {
-      AutocastScope autocast(device, schedule.bf16);
-      const torch::Tensor output =
-          net->forward(batch.amateur_directions.to(device), batch.alignment.to(device), padding).to(torch::kFloat32);
-      // The authors' loss at T̄ = data.total_length whatever the batch's own T̄ (layout_losses.hpp).
-      rec = reference_reconstruction_loss(output, target, padding, config.data.total_length);
-      vel = reference_velocity_loss(output, target, batch.bone_lengths.to(device), padding, config.data.total_length);
+    if (reducer) reducer->prepare();
+    torch::Tensor rec, vel, loss;
+    if (item.shard.size > 0) {
+      const torch::Tensor padding = batch.padding.to(device);
+      const torch::Tensor target = batch.professional_directions.to(device);
+      {
+        AutocastScope autocast(device, schedule.bf16);
+        const torch::Tensor output =
+            net->forward(batch.amateur_directions.to(device), batch.alignment.to(device), padding).to(torch::kFloat32);
+        // The authors' loss at T̄ = data.total_length whatever the batch's own T̄ (layout_losses.hpp).
+        rec = reference_reconstruction_loss(output, target, padding, config.data.total_length);
+        vel = reference_velocity_loss(output, target, batch.bone_lengths.to(device), padding, config.data.total_length);
+      }
+      // Both are means over the batch's pairs: a slice's share of the global batch's mean is its
+      // mean weighted by its part of the pairs (×1 exactly for the whole batch).
+      if (communicator) {
+        rec = rec * item.shard.mean_weight();
+        vel = vel * item.shard.mean_weight();
+      }
+      loss = config.loss.rec_w * rec + config.loss.velo_w * vel;
     }
-    const torch::Tensor loss = config.loss.rec_w * rec + config.loss.velo_w * vel;
-    const double value = loss.item<double>();
+    const auto value_of = [](const torch::Tensor& t) { return t.defined() ? t.item<double>() : 0.0; };
+    std::vector<double> sums = {value_of(loss), value_of(rec), value_of(vel), static_cast<double>(batch.real_frames),
+                                static_cast<double>(batch.padding.numel())};
+    if (communicator) communicator->sum(sums);  // the global batch's values, on every rank
+    const double value = sums[0];
     if (!std::isfinite(value)) return {{"loss", value}};  // run_epochs stops the run; no step
-    loss.backward();
+    if (loss.defined()) loss.backward();
+    if (reducer) reducer->finish();
     optimiser->step();
-    return {{"loss", value}, {"rec", rec.item<double>()}, {"vel", vel.item<double>()},
-            {"frames", static_cast<double>(batch.real_frames)}, {"padded_frames", static_cast<double>(batch.padding.numel())}};
+    return {{"loss", value}, {"rec", sums[1]}, {"vel", sums[2]}, {"frames", sums[3]}, {"padded_frames", sums[4]}};
   };
   const auto validate_now = [&]() -> NamedValues {
     NamedValues metrics;
@@ -149,7 +176,7 @@ LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string
   stage1.stage = "enhance";
   stage1.end_epoch = schedule.epochs;
   stage1.batches_per_epoch = batches;
-  BatchPrefetcher first_stage_batches(make_batches(false), batches);
+  Prefetcher<ShardBatch> first_stage_batches(make_batches(false), batches);
   stage1.train_batch = [&](std::int64_t epoch, std::int64_t b) { return train_batch(first_stage_batches.get(epoch, b)); };
   if (data.val.size() > 0) stage1.validate = validate_now;
 
@@ -164,32 +191,37 @@ LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string
       auto cells = read_cells(cells_file, data.train, method);
       if (!cells && !config.finetune.paths_file.empty()) {
         cells = read_cells(config.finetune.paths_file, data.train, method);
-        if (cells) write_cells(cells_file, *cells, data.train, config.finetune.alignment_model, method);
-        else std::fprintf(stderr, "%s: not made for these copies by %s: computing them\n", config.finetune.paths_file.c_str(), method.c_str());
+        if (cells && leader) write_cells(cells_file, *cells, data.train, config.finetune.alignment_model, method);
+        else if (!cells && leader) std::fprintf(stderr, "%s: not made for these copies by %s: computing them\n", config.finetune.paths_file.c_str(), method.c_str());
       }
       if (!cells) {
         if (!aligner) throw Error("finetune.alignment_model: fine-tuning needs the alignment network");
         cells = kind == nn::EnhanceAlignment::Dtw
                     ? predict_paths(aligner->net, data.train, device, schedule.bf16, dtw, "train DTW paths")
                     : cells_of(predict_best_matches(aligner->net, data.train, device, schedule.bf16, "train best matches"));
-        write_cells(cells_file, *cells, data.train, config.finetune.alignment_model, method);
+        // Every rank computes the same paths (eval mode, no dropout); rank 0 keeps them.
+        if (leader) write_cells(cells_file, *cells, data.train, config.finetune.alignment_model, method);
       }
       if (kind == nn::EnhanceAlignment::Dtw) {
-        std::fprintf(stderr, "fine-tuning on the DTW paths (train TimeError %.3f frames)\n", mean_time_error(*cells, data.train));
+        if (leader)
+          std::fprintf(stderr, "fine-tuning on the DTW paths (train TimeError %.3f frames)\n", mean_time_error(*cells, data.train));
         train_finetune = path_alignments(*cells, data.train);
       } else {
         const auto matches = matches_of(*cells);
-        std::fprintf(stderr, "fine-tuning on the best matches (train TimeError %.3f frames)\n", mean_time_error(matches, data.train));
+        if (leader)
+          std::fprintf(stderr, "fine-tuning on the best matches (train TimeError %.3f frames)\n",
+                       mean_time_error(matches, data.train));
         train_finetune = best_match_alignments(matches, data.train);
       }
     }
     StageHooks stage2 = stage1;
     stage2.stage = "finetune";
     stage2.end_epoch = schedule.epochs + config.finetune.epochs;
-    BatchPrefetcher finetune_batches(make_batches(true), batches);
+    Prefetcher<ShardBatch> finetune_batches(make_batches(true), batches);
     stage2.train_batch = [&](std::int64_t epoch, std::int64_t b) { return train_batch(finetune_batches.get(epoch, b)); };
     end = run_epochs(stage2, context, progress, log);
   }
+  if (!leader) return end;
   if (end == LoopEnd::Stopped)
     std::fprintf(stderr, "stopped in %s at epoch %lld, batch %lld: continue with --resume %s\n",
                  progress.stage.c_str(), static_cast<long long>(progress.epoch), static_cast<long long>(progress.next_batch),

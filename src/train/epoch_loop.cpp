@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "dancepro/io/error.hpp"
@@ -72,7 +73,10 @@ Saved saved_at(const TrainingProgress& p) { return {true, p.epoch, p.next_batch,
 LoopEnd run_epochs(const StageHooks& hooks, LoopContext& context, TrainingProgress& progress,
                    MetricsLog& log) {
   const ScheduleConfig& schedule = context.schedule;
+  Communicator* const group = context.communicator;
+  const bool leader = group == nullptr || group->leader();
   const auto save = [&](const std::filesystem::path& path) {
+    if (!leader) return;
     save_checkpoint(path, *context.model, *context.optimizer, progress, context.config_yaml,
                     context.generators);
   };
@@ -82,7 +86,7 @@ LoopEnd run_epochs(const StageHooks& hooks, LoopContext& context, TrainingProgre
   // state of the first non-finite loss never replaces it (issue 16, defect 7). A kill between
   // the two loses at most that one step's promotion (the older last.ckpt resumes exactly too).
   const std::filesystem::path pending = context.run.pending_checkpoint();
-  std::filesystem::remove(pending);  // a kill's leftover: its state was never checked
+  if (leader) std::filesystem::remove(pending);  // a kill's leftover: its state was never checked
   Saved saved, pending_at;
   if (std::filesystem::exists(context.run.last_checkpoint())) saved = saved_at(progress);
   const auto save_last = [&] {
@@ -91,18 +95,30 @@ LoopEnd run_epochs(const StageHooks& hooks, LoopContext& context, TrainingProgre
   };
   const auto promote = [&] {
     if (!pending_at.exists) return;
-    std::filesystem::rename(pending, context.run.last_checkpoint());
+    if (leader) std::filesystem::rename(pending, context.run.last_checkpoint());
     saved = pending_at;
     pending_at = {};
   };
   const auto must_stop = [&] {
-    return (schedule.time_limit_s > 0 && seconds_since(context.started) >= schedule.time_limit_s) ||
-           (schedule.stop_after_steps > 0 && context.steps_taken >= schedule.stop_after_steps);
+    const bool out_of_time = schedule.time_limit_s > 0 && seconds_since(context.started) >= schedule.time_limit_s;
+    const bool stop = out_of_time || (schedule.stop_after_steps > 0 && context.steps_taken >= schedule.stop_after_steps);
+    // Every rank stops at the same step, or the others would wait in the next step's sums.
+    return group != nullptr && schedule.time_limit_s > 0 ? group->any(stop) : stop;
+  };
+  // The others wait here while rank 0 validates and writes (so that a checkpoint is whole
+  // before any rank goes on).
+  const auto wait_for_leader = [&] {
+    if (group != nullptr) group->barrier();
   };
 
   const std::int64_t remaining = std::max<std::int64_t>(
       0, (hooks.end_epoch - progress.epoch) * hooks.batches_per_epoch - progress.next_batch);
-  io::Progress bar(hooks.stage, remaining, "batches");
+  // Only rank 0 shows the bar: the others' would interleave with it on the same terminal.
+  std::optional<io::Progress> bar;
+  if (leader) bar.emplace(hooks.stage, remaining, "batches");
+  const auto finish_bar = [&] {
+    if (bar) bar->finish();
+  };
   auto last_save = Clock::now();
 
   while (progress.epoch < hooks.end_epoch) {
@@ -111,7 +127,8 @@ LoopEnd run_epochs(const StageHooks& hooks, LoopContext& context, TrainingProgre
       if (must_stop()) {
         save_last();
         promote();  // the state to resume exactly from
-        bar.finish();
+        wait_for_leader();
+        finish_bar();
         return LoopEnd::Stopped;
       }
       const auto batch_started = Clock::now();
@@ -121,8 +138,10 @@ LoopEnd run_epochs(const StageHooks& hooks, LoopContext& context, TrainingProgre
       // fail on a NaN affinity). The hooks check the loss before their optimiser step.
       for (const auto& [name, value] : values) {
         if (std::isfinite(value)) continue;
-        std::filesystem::remove(pending);
-        log.truncate(saved.epoch);  // the rows of epochs after the kept state go with it
+        if (leader) {
+          std::filesystem::remove(pending);
+          log.truncate(saved.epoch);  // the rows of epochs after the kept state go with it
+        }
         diverged(hooks.stage, name, value, progress, saved, context.run);
       }
       promote();
@@ -133,8 +152,10 @@ LoopEnd run_epochs(const StageHooks& hooks, LoopContext& context, TrainingProgre
       ++progress.next_batch;
       ++progress.step;
       ++context.steps_taken;
-      bar.advance();
-      bar.set_status(status_line(progress.epoch_sums, progress.next_batch));
+      if (bar) {
+        bar->advance();
+        bar->set_status(status_line(progress.epoch_sums, progress.next_batch));
+      }
       if (seconds_since(last_save) >= schedule.checkpoint_every_s) {
         save_last();
         last_save = Clock::now();
@@ -158,7 +179,7 @@ LoopEnd run_epochs(const StageHooks& hooks, LoopContext& context, TrainingProgre
     const bool last_of_stage = finished == hooks.end_epoch;
     const bool due = schedule.validate_every > 0 && finished % schedule.validate_every == 0;
     bool best = false;
-    if ((due || last_of_stage) && hooks.validate) {
+    if ((due || last_of_stage) && hooks.validate && leader) {
       const auto validation_started = Clock::now();
       context.model->eval();
       const NamedValues metrics = hooks.validate();
@@ -183,15 +204,18 @@ LoopEnd run_epochs(const StageHooks& hooks, LoopContext& context, TrainingProgre
     progress.epoch = finished;
     progress.next_batch = 0;
     progress.epoch_sums.clear();
-    log.append(row);
-    if (best) save(context.run.best_checkpoint());
-    // Without validation there is no best: the model file follows the latest epoch.
-    if ((best || !hooks.validate) && context.save_model) context.save_model();
+    if (leader) {
+      log.append(row);
+      if (best) save(context.run.best_checkpoint());
+      // Without validation there is no best: the model file follows the latest epoch.
+      if ((best || !hooks.validate) && context.save_model) context.save_model();
+    }
     save_last();
+    wait_for_leader();
     last_save = Clock::now();
   }
   promote();  // the end of the stage: nothing follows to check it by
-  bar.finish();
+  finish_bar();
   return LoopEnd::Finished;
 }
 

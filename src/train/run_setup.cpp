@@ -3,9 +3,13 @@
 #include <torch/torch.h>
 
 #include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <sstream>
 
 #include "dancepro/data/cache.hpp"
 #include "dancepro/io/error.hpp"
+#include "dancepro/io/hashing.hpp"
 #include "dancepro/nn/model_file.hpp"
 #include "dancepro/nn/device.hpp"
 #include "dancepro/train/validation.hpp"
@@ -21,6 +25,14 @@ data::DanceSet spread_copies(data::DanceSet set, int max) {
   for (int k = 0; k < max; ++k) kept.push_back(std::move(set.amateurs[static_cast<long>(k) * n / max]));
   set.amateurs = std::move(kept);
   return set;
+}
+
+std::string read_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path.string(), "cannot open the checkpoint");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
 }
 
 std::string formatted(const char* format, auto... values) {
@@ -40,7 +52,7 @@ c10::Device start_training(const ScheduleConfig& schedule, StartReport& report) 
   return device;
 }
 
-StageData load_stage_data(const DataConfig& config, int threads, StartReport& report) {
+StageData load_stage_data(const DataConfig& config, int threads, StartReport& report, bool with_val) {
   StageData data;
   data.train = data::prepare_training_set(
       data::select_subset(data::read_cache(config.train), config.max_dances, config.max_copies), threads);
@@ -49,13 +61,26 @@ StageData load_stage_data(const DataConfig& config, int threads, StartReport& re
   report.push_back(formatted("train: %d copies of %zu dances, %lld frames (%s); %s layout", data.train.size(),
                              data.train.dances.professionals.size(), static_cast<long long>(frames),
                              config.train.c_str(), config.layout.c_str()));
-  if (!config.val.empty()) {
+  if (!config.val.empty() && with_val) {
     data.val = data::prepare_training_set(spread_copies(data::read_cache(config.val), config.max_val_copies), threads);
     report.push_back(formatted("val: %d copies; untouched input: TimeError %.3f frames, PoseError %.4f (%s)",
                                data.val.size(), input_time_error(data.val), input_pose_error(data.val),
                                config.val.c_str()));
   }
   return data;
+}
+
+ScheduleConfig rank_schedule(const ScheduleConfig& schedule, const Communicator* communicator) {
+  ScheduleConfig own = schedule;
+  if (communicator != nullptr) own.device = communicator->device().str();
+  return own;
+}
+
+std::string data_parallel_line(const Communicator& communicator, int batch_size) {
+  const int world = communicator.world_size();
+  return formatted("data-parallel: %d rank%s (%s); each step's %d pairs cut into %d slices of %d%s", world,
+                   world == 1 ? "" : "s", communicator.backend().c_str(), batch_size, world, batch_size / world,
+                   batch_size % world == 0 ? "" : " or one more");
 }
 
 data::BatchingOptions batching_options(const DataConfig& data, const ScheduleConfig& schedule) {
@@ -72,13 +97,48 @@ TrainingProgress restore_progress(LoopContext& context, const std::string& first
                                   const c10::Device& device, MetricsLog& log, StartReport& report) {
   TrainingProgress progress;
   progress.stage = first_stage;
-  if (resume && std::filesystem::exists(context.run.last_checkpoint())) {
-    progress = load_checkpoint(context.run.last_checkpoint(), *context.model, *context.optimizer, context.generators, device);
+  Communicator* const group = context.communicator;
+  const bool leader = group == nullptr || group->leader();
+  const auto resuming = [&] {
     report.push_back(formatted("resuming %s (%s) at epoch %lld, batch %lld (step %lld)", context.run.root.c_str(),
                                progress.stage.c_str(), static_cast<long long>(progress.epoch),
                                static_cast<long long>(progress.next_batch), static_cast<long long>(progress.step)));
+  };
+  const bool have_checkpoint = leader && resume && std::filesystem::exists(context.run.last_checkpoint());
+  if (group == nullptr) {
+    if (have_checkpoint) {
+      progress = load_checkpoint(context.run.last_checkpoint(), *context.model, *context.optimizer, context.generators, device);
+      resuming();
+    }
+  } else {
+    // Rank 0's checkpoint, whatever world size wrote it (it holds no per-rank state), on every
+    // rank: the others need not see the run directory (several hosts).
+    std::string bytes;
+    if (have_checkpoint) bytes = read_bytes(context.run.last_checkpoint());
+    group->broadcast_from_leader(bytes);
+    if (!bytes.empty()) {
+      progress = load_checkpoint_bytes(bytes, context.run.last_checkpoint(), *context.model, *context.optimizer,
+                                       context.generators, device);
+      resuming();
+    }
+    // Rank 0's weights (training.init_model was read there alone) and buffers everywhere, as DDP
+    // starts; from here on the summed gradients keep the ranks' weights and Adam states equal.
+    std::vector<torch::Tensor> state;
+    for (const auto& p : context.model->parameters()) state.push_back(p.detach());
+    for (const auto& b : context.model->buffers()) state.push_back(b.detach());
+    group->broadcast_from_leader(state);
+    // Dropout draws from LibTorch's default generators: ranks other than 0 draw masks of their
+    // own (rank 0 keeps the checkpoint's stream), a function of (seed, rank, step).
+    if (!leader)
+      for (auto& [name, generator] : context.generators) {
+        if (name.rfind("torch.", 0) != 0) continue;  // the triplet negatives stay rank 0's (batch_shard.hpp)
+        std::lock_guard<std::mutex> lock(generator.mutex());
+        generator.set_current_seed(io::derive_seed(static_cast<std::uint64_t>(context.schedule.seed),
+                                                   {static_cast<std::uint64_t>(group->rank()),
+                                                    static_cast<std::uint64_t>(progress.step)}));
+      }
   }
-  log.resume(progress.epoch);
+  if (leader) log.resume(progress.epoch);
   return progress;
 }
 

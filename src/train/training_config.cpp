@@ -64,6 +64,9 @@ void add_schedule(io::ConfigSchema& s, ScheduleConfig& c) {
   s.emplace_back("training.bf16", &c.bf16, "bf16 autocast of the forward pass on CUDA");
   s.emplace_back("training.init_model", &c.init_model,
                  "a model file of this network whose weights start a new run (\"\": random init)");
+  s.emplace_back("training.dist_timeout_s", &c.dist_timeout_s,
+                 "data-parallel runs: seconds a rank waits for the others (a step, rank 0's validation) "
+                 "before failing");
 }
 
 [[noreturn]] void fail(const std::string& path, const std::string& message) {
@@ -112,6 +115,7 @@ void validate_common(const DataConfig& d, const OptimiserConfig& o, const Schedu
     fail("training.time_limit_s", "must be 0 (no limit) or a positive finite number, got " + io_text(s.time_limit_s));
   check_not_negative("training.stop_after_steps", s.stop_after_steps);
   check_range("training.threads", s.threads, 0, kMaxThreads);
+  check_positive_finite("training.dist_timeout_s", s.dist_timeout_s);
 }
 
 }  // namespace

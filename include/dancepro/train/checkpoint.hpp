@@ -66,6 +66,12 @@ TrainingProgress load_checkpoint(const std::filesystem::path& path, torch::nn::M
                                  std::span<const NamedGenerator> generators,
                                  const c10::Device& device);
 
+// The same from the bytes of the checkpoint file `path` (rank 0 reads the file and sends its
+// bytes to the other ranks of a data-parallel run, which need not see the run directory).
+TrainingProgress load_checkpoint_bytes(const std::string& bytes, const std::filesystem::path& path,
+                                       torch::nn::Module& model, torch::optim::Optimizer& optimizer,
+                                       std::span<const NamedGenerator> generators, const c10::Device& device);
+
 // The resolved config stored in a checkpoint (to rebuild the model before load_checkpoint).
 std::string checkpoint_config(const std::filesystem::path& path);
 

@@ -5,6 +5,7 @@
 // the alignment network is given, by its DTW paths (the whole pipeline).
 #pragma once
 
+#include "dancepro/train/distributed.hpp"
 #include "dancepro/train/epoch_loop.hpp"
 #include "dancepro/train/run_directory.hpp"
 #include "dancepro/train/training_config.hpp"
@@ -15,8 +16,9 @@ namespace dancepro::train {
 // fine-tuning stage computes the train copies' DTW paths once and keeps them in the run
 // directory (finetune_paths.safetensors). The run's model.safetensors is the network of its best
 // validation PoseError — through the DTW paths when finetune.alignment_model is set, else
-// through the ground truth.
+// through the ground truth. With `communicator`, this process is one rank of a data-parallel
+// run (distributed.hpp, epoch_loop.hpp).
 LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string& config_yaml,
-                          const RunDirectory& run, bool resume);
+                          const RunDirectory& run, bool resume, Communicator* communicator = nullptr);
 
 }  // namespace dancepro::train

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "dancepro/train/checkpoint.hpp"
+#include "dancepro/train/distributed.hpp"
 #include "dancepro/train/metrics_log.hpp"
 #include "dancepro/train/run_directory.hpp"
 #include "dancepro/train/training_config.hpp"
@@ -49,6 +50,10 @@ struct LoopContext {
   // the steps this process has taken over all stages (for schedule.stop_after_steps).
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   std::int64_t steps_taken = 0;
+  // Data-parallel training (null: one process). Only rank 0 validates, logs, shows progress and
+  // writes checkpoints and the model; the others wait for it at the end of each epoch. The
+  // ranks agree on every decision to stop (a time limit runs out on each rank's own clock).
+  Communicator* communicator = nullptr;
 };
 
 enum class LoopEnd {
@@ -60,7 +65,8 @@ enum class LoopEnd {
 // hooks.end_epoch, updating `progress` and `log`. After each epoch: validation when the count of
 // finished epochs is a multiple of schedule.validate_every, and always after the stage's last
 // epoch; then a row of metrics.csv and `last` — and, on a new best score, `best` and the model
-// file. Inside an epoch, `last` every schedule.checkpoint_every_s.
+// file. Inside an epoch, `last` every schedule.checkpoint_every_s. With a communicator, the
+// values `hooks.train_batch` returns must be the global batch's (the same on every rank).
 LoopEnd run_epochs(const StageHooks& hooks, LoopContext& context, TrainingProgress& progress,
                    MetricsLog& log);
 

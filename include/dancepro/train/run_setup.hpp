@@ -35,14 +35,23 @@ struct StageData {
 // data.max_val_copies copies, spread evenly), makes the recipe copies and each pair's network
 // inputs (data::prepare_training_set), and reports what was loaded with the untouched input's
 // validation TimeError and PoseError.
-StageData load_stage_data(const DataConfig& config, int threads, StartReport& report);
+// Without `with_val` (ranks other than 0, which do not validate) data.val is not read.
+StageData load_stage_data(const DataConfig& config, int threads, StartReport& report, bool with_val = true);
+
+// training.* as this rank trains it: its own device (a data-parallel rank's, Communicator::device).
+ScheduleConfig rank_schedule(const ScheduleConfig& schedule, const Communicator* communicator);
+
+// The report's line for a data-parallel run: ranks, backend, the global batch's shards.
+std::string data_parallel_line(const Communicator& communicator, int batch_size);
 
 // The data.* and training.* keys that plan a stage's batches (data::plan_batch).
 data::BatchingOptions batching_options(const DataConfig& data, const ScheduleConfig& schedule);
 
 // Where the run stands: with `resume` and a last checkpoint, restored from it (the model,
 // optimiser and generators of `context` included, tensors onto `device`), else at the start of
-// `first_stage`; `log` is trimmed to match (MetricsLog::resume).
+// `first_stage`; `log` is trimmed to match (MetricsLog::resume). In a data-parallel run
+// (context.communicator) rank 0 reads the checkpoint and sends it, and its weights, to the
+// others; ranks other than 0 then reseed their dropout generators from (seed, rank, step).
 TrainingProgress restore_progress(LoopContext& context, const std::string& first_stage, bool resume,
                                   const c10::Device& device, MetricsLog& log, StartReport& report);
 

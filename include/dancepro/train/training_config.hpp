@@ -52,6 +52,10 @@ struct ScheduleConfig {
   // whose weights start a new run instead of the random init: continuing on a fresh machine
   // where a checkpoint cannot travel (Adam starts afresh). Not used when resuming a checkpoint.
   std::string init_model;
+  // Data-parallel runs (distributed.hpp): how long a rank waits for the others in one
+  // collective — the rendezvous, a step's sums, rank 0's validation and checkpoints at the end
+  // of an epoch — before it fails saying another rank died or hung.
+  double dist_timeout_s = 1800;
 };
 
 // DESIGN §5.6 "Alignment loss": corr_w · triplet(margin, ε).

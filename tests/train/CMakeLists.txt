@@ -6,7 +6,9 @@ dancepro_test_suite(train TORCH SOURCES
   alignment_paths_test.cpp
   autocast_test.cpp
   batch_prefetcher_test.cpp
+  batch_shard_test.cpp
   checkpoint_test.cpp
+  distributed_training_test.cpp
   enhance_training_test.cpp
   epoch_loop_test.cpp
   finetune_cells_test.cpp

@@ -39,21 +39,21 @@ ToolRun run_tool(const std::string& tool, const std::string& arguments) {
 // (2 + 1 pairs on 2 ranks) and one of 2 (1 + 1); seven pairs give a batch of 1, where rank 1's
 // slice is empty. The bucketed layout pads each batch to its longest pair: the slices are
 // padded to the global batch's length, as the single-process batch is.
-constexpr int kBatch = 3;
+constexpr int kPairsPerBatch = 3;
 
 // A tiny run's config in `dir` (what --config reads), with Adam's ε = 1 (see below), no dropout
 // (tiny_runs.hpp: the ranks' dropout masks are their own) and a 30 s collective timeout.
-std::filesystem::path align_config(const std::filesystem::path& dir, const std::vector<int>& lengths, int epochs) {
+std::filesystem::path parallel_align_config(const std::filesystem::path& dir, const std::vector<int>& lengths, int epochs) {
   AlignTrainingConfig c = tiny::align_config(tiny::write_cache(dir, lengths, 1, 41), epochs);
-  c.training.batch_size = kBatch;
+  c.training.batch_size = kPairsPerBatch;
   c.optimiser.eps = 1.0;
   c.training.dist_timeout_s = 30;
   return tiny::write_config(dir, align_training_schema(c));
 }
 
-std::filesystem::path enhance_config(const std::filesystem::path& dir, const std::vector<int>& lengths, int epochs) {
+std::filesystem::path parallel_enhance_config(const std::filesystem::path& dir, const std::vector<int>& lengths, int epochs) {
   EnhanceTrainingConfig c = tiny::enhance_config(tiny::write_cache(dir, lengths, 1, 43), epochs);
-  c.training.batch_size = kBatch;
+  c.training.batch_size = kPairsPerBatch;
   c.optimiser.eps = 1.0;
   c.training.dist_timeout_s = 30;
   return tiny::write_config(dir, enhance_training_schema(c));
@@ -62,23 +62,47 @@ std::filesystem::path enhance_config(const std::filesystem::path& dir, const std
 const std::vector<int> kFivePairs = {128, 96, 112, 80, 120};
 const std::vector<int> kSevenPairs = {128, 96, 112, 80, 120, 104, 88};
 
-std::string train(const std::string& tool, const std::filesystem::path& config, const std::filesystem::path& run,
-                  int nproc, const std::string& extra = "") {
-  const std::string launcher = nproc > 0 ? " --nproc " + std::to_string(nproc) : "";
-  const ToolRun r = run_tool(tool, "--config " + quoted(config) + " --run-dir " + quoted(run) + launcher + " " + extra);
-  EXPECT_EQ(r.status, 0) << r.output;
-  return r.output;
+// One training command: `run`'s folder, --nproc (0: the plain process) and key=value overrides.
+struct Training {
+  std::filesystem::path run;
+  int nproc = 0;
+  std::string overrides;
+};
+
+// Runs `trainings` of `tool` with `config` at the same time (each is mostly LibTorch's start-up,
+// a second or two: together they keep the suite fast) and returns their outputs; each must exit
+// with `expected` (0: finished). A 120 s limit makes a hang fail the test.
+std::vector<std::string> train_together(const std::string& tool, const std::filesystem::path& config,
+                                        const std::vector<Training>& trainings, int expected = 0) {
+  std::ostringstream script;
+  for (std::size_t i = 0; i < trainings.size(); ++i) {
+    const Training& t = trainings[i];
+    script << quoted(test::tool_path(tool)) << " --config " << quoted(config) << " --run-dir " << quoted(t.run)
+           << (t.nproc > 0 ? " --nproc " + std::to_string(t.nproc) : "") << " " << t.overrides << " > "
+           << quoted(t.run.string() + ".log") << " 2>&1 & pid" << i << "=$!\n";
+  }
+  for (std::size_t i = 0; i < trainings.size(); ++i) script << "wait $pid" << i << "; echo \"status " << i << " $?\"\n";
+  const auto path = config.parent_path() / "train_together.sh";
+  std::ofstream(path) << script.str();
+  std::string statuses;
+  test::run_command("timeout 120 bash " + quoted(path), &statuses);
+  std::vector<std::string> outputs;
+  for (std::size_t i = 0; i < trainings.size(); ++i) {
+    std::ifstream in(trainings[i].run.string() + ".log");
+    std::ostringstream text;
+    text << in.rdbuf();
+    outputs.push_back(text.str());
+    EXPECT_NE(statuses.find("status " + std::to_string(i) + " " + std::to_string(expected) + "\n"), std::string::npos)
+        << trainings[i].run << ":\n" << statuses << outputs.back();
+  }
+  return outputs;
 }
 
-nn::TensorFile weights(const std::filesystem::path& run) { return nn::read_tensor_file(run / "model.safetensors"); }
+nn::TensorFile model_weights(const std::filesystem::path& run) { return nn::read_tensor_file(run / "model.safetensors"); }
 
-// The weights the runs start from (training.seed's init): the config trained one epoch at
-// lr 1e-30, which moves no weight by as much as float32 resolves.
-nn::TensorFile initial_weights(const std::string& tool, const std::filesystem::path& config,
-                               const std::filesystem::path& dir) {
-  train(tool, config, dir / "start", 0, "training.epochs=1 optimiser.lr=1e-30");
-  return weights(dir / "start");
-}
+// The weights the runs start from (training.seed's init) are those of the config trained one
+// epoch at lr 1e-30, which moves no weight by as much as float32 resolves.
+constexpr const char* kNoMovement = "training.epochs=1 optimiser.lr=1e-30";
 
 // How far `run`'s weights lie from `reference`'s, against the float32 rounding the two
 // computations may differ by.
@@ -127,25 +151,7 @@ void expect_same_weights(const nn::TensorFile& run, const nn::TensorFile& refere
   EXPECT_GT(largest_movement, 1e-4) << what;
 }
 
-TEST(DistributedTraining, TwoRanksTrainTheAlignmentWeightsOfOneRankWithTheSameGlobalBatch) {
-  const auto dir = test::output_dir("distributed_align_two_ranks");
-  const auto config = align_config(dir, kSevenPairs, 2);  // 3 batches (3, 3, 1) per epoch: 6 steps
-  train("train-align", config, dir / "one", 0);
-  const std::string output = train("train-align", config, dir / "two", 2);
-  EXPECT_NE(output.find("data-parallel: 2 ranks (gloo)"), std::string::npos) << output;
-  expect_same_weights(weights(dir / "two"), weights(dir / "one"), initial_weights("train-align", config, dir), 6, "align");
-}
-
-TEST(DistributedTraining, TwoRanksTrainTheEnhancementWeightsOfOneRankWithTheSameGlobalBatch) {
-  const auto dir = test::output_dir("distributed_enhance_two_ranks");
-  const auto config = enhance_config(dir, kSevenPairs, 2);
-  train("train-enhance", config, dir / "one", 0);
-  train("train-enhance", config, dir / "two", 2);
-  expect_same_weights(weights(dir / "two"), weights(dir / "one"), initial_weights("train-enhance", config, dir), 6,
-                      "enhance");
-}
-
-std::string bytes_of(const std::filesystem::path& path) {
+std::string file_bytes(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
@@ -171,36 +177,44 @@ std::vector<std::vector<std::string>> metrics_without_times(const std::filesyste
   return rows;
 }
 
-// World size 1 through c10d (--nproc 1: a Gloo group of one, the reducer's buckets, the slice
-// weights, which are exactly 1) computes what the plain run computes, bit for bit.
-TEST(DistributedTraining, WorldSizeOneThroughC10dIsThePlainRunBitForBit) {
-  const auto dir = test::output_dir("distributed_world_one");
-  for (const std::string tool : {"train-align", "train-enhance"}) {
-    const auto config = tool == "train-align" ? align_config(dir / tool, kSevenPairs, 2) : enhance_config(dir / tool, kSevenPairs, 2);
-    train(tool, config, dir / tool / "plain", 0);
-    const std::string output = train(tool, config, dir / tool / "c10d", 1);
-    EXPECT_NE(output.find("data-parallel: 1 rank (gloo)"), std::string::npos) << output;
-    EXPECT_EQ(bytes_of(dir / tool / "c10d" / "model.safetensors"), bytes_of(dir / tool / "plain" / "model.safetensors"))
-        << tool;
-    EXPECT_EQ(metrics_without_times(dir / tool / "c10d"), metrics_without_times(dir / tool / "plain")) << tool;
-  }
+// One tool on 7 pairs in batches of 3 (6 steps): 2 ranks train the plain run's weights within
+// float32 rounding, and world size 1 through c10d (--nproc 1: a Gloo group of one, the
+// reducer's buckets, slice weights of exactly 1) computes them bit for bit, with the same log.
+void expect_ranks_train_the_plain_runs_weights(const std::string& tool, const std::filesystem::path& dir,
+                                               const std::filesystem::path& config) {
+  const auto outputs = train_together(tool, config, {{dir / "plain", 0, ""}, {dir / "start", 0, kNoMovement},
+                                                     {dir / "two", 2, ""}, {dir / "c10d", 1, ""}});
+  EXPECT_NE(outputs[2].find("data-parallel: 2 ranks (gloo); each step's 3 pairs cut into 2 slices of 1 or one more"),
+            std::string::npos) << outputs[2];
+  EXPECT_NE(outputs[3].find("data-parallel: 1 rank (gloo)"), std::string::npos) << outputs[3];
+  expect_same_weights(model_weights(dir / "two"), model_weights(dir / "plain"), model_weights(dir / "start"), 6, tool);
+  EXPECT_EQ(file_bytes(dir / "c10d" / "model.safetensors"), file_bytes(dir / "plain" / "model.safetensors")) << tool;
+  EXPECT_EQ(metrics_without_times(dir / "c10d"), metrics_without_times(dir / "plain")) << tool;
+}
+
+TEST(DistributedTraining, AlignmentRanksTrainThePlainRunsWeights) {
+  const auto dir = test::output_dir("distributed_align");
+  expect_ranks_train_the_plain_runs_weights("train-align", dir, parallel_align_config(dir, kSevenPairs, 2));
+}
+
+TEST(DistributedTraining, EnhancementRanksTrainThePlainRunsWeights) {
+  const auto dir = test::output_dir("distributed_enhance");
+  expect_ranks_train_the_plain_runs_weights("train-enhance", dir, parallel_enhance_config(dir, kSevenPairs, 2));
 }
 
 // Stopped by stop_after_steps on 2 ranks mid-epoch, the run continues on 1: the checkpoint
 // holds rank 0's state only, which is all of it (the ranks' weights and Adam states are equal).
 TEST(DistributedTraining, ATwoRankCheckpointResumesWithOneRank) {
   const auto dir = test::output_dir("distributed_resume");
-  const auto config = align_config(dir, kFivePairs, 2);  // 2 batches (3, 2) per epoch: 4 steps
-  train("train-align", config, dir / "one", 0);
-  const ToolRun stopped = run_tool("train-align", "--config " + quoted(config) + " --run-dir " + quoted(dir / "resumed") +
-                                                      " --nproc 2 training.stop_after_steps=3");
-  ASSERT_EQ(stopped.status, 75) << stopped.output;  // every rank stopped: the launcher says resume
+  const auto config = parallel_align_config(dir, kFivePairs, 2);  // 2 batches (3, 2) per epoch: 4 steps
+  train_together("train-align", config, {{dir / "plain", 0, ""}, {dir / "start", 0, kNoMovement}});
+  // Every rank stopped: the launcher says "resume" (75), as one process does.
+  train_together("train-align", config, {{dir / "resumed", 2, "training.stop_after_steps=3"}}, 75);
   EXPECT_FALSE(std::filesystem::exists(dir / "resumed" / "model.safetensors"));
   const ToolRun resumed = run_tool("train-align", "--resume " + quoted(dir / "resumed"));
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("at epoch 1, batch 1 (step 3)"), std::string::npos) << resumed.output;
-  expect_same_weights(weights(dir / "resumed"), weights(dir / "one"), initial_weights("train-align", config, dir), 4,
-                      "resumed");
+  expect_same_weights(model_weights(dir / "resumed"), model_weights(dir / "plain"), model_weights(dir / "start"), 4, "resumed");
 }
 
 // Runs a bash script (in a file: it quotes paths itself) under a 120 s limit, so that a hang
@@ -214,7 +228,7 @@ std::string run_script(const std::filesystem::path& dir, const std::string& scri
 }
 
 // A run long enough to be killed in the middle of: 5,000 epochs of 2 steps.
-std::filesystem::path long_run_config(const std::filesystem::path& dir) { return align_config(dir, kFivePairs, 5000); }
+std::filesystem::path long_run_config(const std::filesystem::path& dir) { return parallel_align_config(dir, kFivePairs, 5000); }
 
 // Rank 1, started by hand with the torchrun environment, is killed while training: rank 0 fails
 // with the collective's error instead of waiting for it, well within its timeout.
@@ -237,7 +251,7 @@ TEST(DistributedTraining, ARankThatDiesMakesTheOtherFailWithAClearError) {
   ASSERT_NE(at, std::string::npos) << output;
   std::istringstream(output.substr(at + 6)) >> status >> start >> end;
   const double seconds = end - start;
-  const std::string log = bytes_of(dir / "rank0.log");
+  const std::string log = file_bytes(dir / "rank0.log");
   EXPECT_EQ(status, 2) << output << log;
   EXPECT_NE(log.find("error: rank 0 of 2: a collective with the other ranks failed"), std::string::npos) << log;
   EXPECT_LT(seconds, 30.0) << "training.dist_timeout_s is 30";
@@ -255,7 +269,7 @@ TEST(DistributedTraining, TheLauncherStopsTheOtherRanksWhenOneDies) {
       "ranks=$(ps -o pid= --ppid $launcher); kill -9 $(echo $ranks | cut -d' ' -f2); wait $launcher; " +
       "echo \"launcher $?\"; sleep 0.2; for r in $ranks; do kill -0 $r 2>/dev/null && echo \"alive $r\"; done; true\n";
   const std::string output = run_script(dir, script);
-  const std::string log = bytes_of(dir / "launcher.log");
+  const std::string log = file_bytes(dir / "launcher.log");
   EXPECT_NE(output.find("launcher 2"), std::string::npos) << output << log;
   EXPECT_EQ(output.find("alive"), std::string::npos) << output;
   EXPECT_NE(log.find("error: rank 1 of 2 (pid "), std::string::npos) << log;

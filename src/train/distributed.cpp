@@ -204,6 +204,10 @@ void Communicator::broadcast_from_leader(std::string& bytes) {
   torch::Tensor size = torch::tensor({static_cast<std::int64_t>(bytes.size())}, torch::kInt64).to(device_);
   broadcast_from_leader(std::vector<torch::Tensor>{size});
   const std::int64_t n = size.cpu().item<std::int64_t>();
+  if (n == 0) {  // nothing to send (a new run: no checkpoint); the backends need not see an empty tensor
+    bytes.clear();
+    return;
+  }
   torch::Tensor data = torch::empty({n}, on_device.dtype(torch::kUInt8));
   if (leader())
     data.copy_(torch::from_blob(bytes.data(), {n}, torch::kUInt8));

@@ -7,7 +7,7 @@
 namespace dancepro::train {
 
 GradientReducer::GradientReducer(std::vector<torch::Tensor> parameters, Communicator& communicator,
-                                 std::int64_t bucket_bytes)
+                                 std::int64_t bucket_bytes, std::int64_t first_bucket_bytes)
     : parameters_(std::move(parameters)), communicator_(communicator) {
   if (parameters_.empty()) throw Error("gradient reducer: the model has no parameters");
   const auto options = parameters_.front().options();
@@ -20,7 +20,7 @@ GradientReducer::GradientReducer(std::vector<torch::Tensor> parameters, Communic
     const torch::Tensor& p = parameters_[k];
     if (p.scalar_type() != options.dtype().toScalarType() || p.device() != options.device())
       throw Error("gradient reducer: the parameters must share one dtype and device");
-    if (buckets_.empty() || bytes >= bucket_bytes) {
+    if (buckets_.empty() || bytes >= (buckets_.size() == 1 ? first_bucket_bytes : bucket_bytes)) {
       buckets_.emplace_back();
       bytes = 0;
     }

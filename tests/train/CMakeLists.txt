@@ -12,6 +12,7 @@ dancepro_test_suite(train TORCH SOURCES
   enhance_training_test.cpp
   epoch_loop_test.cpp
   finetune_cells_test.cpp
+  gradient_reducer_test.cpp
   layout_losses_test.cpp
   metrics_log_test.cpp
   model_export_test.cpp

@@ -1,6 +1,7 @@
 // Gradients summed over the ranks as PyTorch's DistributedDataParallel sums them: the parameters
-// are grouped into buckets of about `bucket_bytes` (in reverse order of registration, the order
-// in which backward produces their gradients), each bucket is one flat tensor, and a bucket's
+// are grouped into buckets (in reverse order of registration, the order in which backward
+// produces their gradients) — the first of about 1 MB, so that a sum starts early, the others
+// of about `bucket_bytes` — each bucket is one flat tensor, and a bucket's
 // allreduce starts as soon as backward has produced all of its gradients — while backward goes
 // on with the layers below — in bucket order on every rank, as the backends require.
 //
@@ -27,11 +28,13 @@ namespace dancepro::train {
 
 class GradientReducer {
  public:
-  static constexpr std::int64_t kDefaultBucketBytes = 25 << 20;  // DDP's bucket_cap_mb
+  static constexpr std::int64_t kDefaultBucketBytes = 25 << 20;     // DDP's bucket_cap_mb
+  static constexpr std::int64_t kDefaultFirstBucketBytes = 1 << 20;  // DDP's first bucket
 
   // `parameters` must outlive the reducer, all of one dtype and device.
   GradientReducer(std::vector<torch::Tensor> parameters, Communicator& communicator,
-                  std::int64_t bucket_bytes = kDefaultBucketBytes);
+                  std::int64_t bucket_bytes = kDefaultBucketBytes,
+                  std::int64_t first_bucket_bytes = kDefaultFirstBucketBytes);
   ~GradientReducer();
   GradientReducer(const GradientReducer&) = delete;
   GradientReducer& operator=(const GradientReducer&) = delete;

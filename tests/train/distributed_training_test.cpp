@@ -41,22 +41,24 @@ ToolRun run_tool(const std::string& tool, const std::string& arguments) {
 // padded to the global batch's length, as the single-process batch is.
 constexpr int kPairsPerBatch = 3;
 
-// A tiny run's config in `dir` (what --config reads), with Adam's ε = 1 (see below), no dropout
-// (tiny_runs.hpp: the ranks' dropout masks are their own) and a 30 s collective timeout.
-std::filesystem::path parallel_align_config(const std::filesystem::path& dir, const std::vector<int>& lengths, int epochs) {
-  AlignTrainingConfig c = tiny::align_config(tiny::write_cache(dir, lengths, 1, 41), epochs);
+// A tiny run's config (tiny_runs.hpp) as a file in `dir` (what --config reads), with Adam's
+// ε = 1 (see below), no dropout (tiny_runs.hpp: the ranks' dropout masks are their own) and a
+// 30 s collective timeout.
+template <class Config>
+std::filesystem::path parallel_config(const std::filesystem::path& dir, Config c, io::ConfigSchema (*schema_of)(Config&)) {
   c.training.batch_size = kPairsPerBatch;
   c.optimiser.eps = 1.0;
   c.training.dist_timeout_s = 30;
-  return tiny::write_config(dir, align_training_schema(c));
+  return tiny::write_config(dir, schema_of(c));
+}
+
+std::filesystem::path parallel_align_config(const std::filesystem::path& dir, const std::vector<int>& lengths, int epochs) {
+  return parallel_config(dir, tiny::align_config(tiny::write_cache(dir, lengths, 1, 41), epochs), &align_training_schema);
 }
 
 std::filesystem::path parallel_enhance_config(const std::filesystem::path& dir, const std::vector<int>& lengths, int epochs) {
-  EnhanceTrainingConfig c = tiny::enhance_config(tiny::write_cache(dir, lengths, 1, 43), epochs);
-  c.training.batch_size = kPairsPerBatch;
-  c.optimiser.eps = 1.0;
-  c.training.dist_timeout_s = 30;
-  return tiny::write_config(dir, enhance_training_schema(c));
+  return parallel_config(dir, tiny::enhance_config(tiny::write_cache(dir, lengths, 1, 43), epochs),
+                         &enhance_training_schema);
 }
 
 const std::vector<int> kFivePairs = {128, 96, 112, 80, 120};

@@ -28,7 +28,7 @@ struct SmallNet {
     all.push_back(unused);
     return all;
   }
-  torch::Tensor loss(const torch::Tensor& x) const { return net->forward(x).pow(2).sum(); }
+  torch::Tensor loss(const torch::Tensor& x) { return net->forward(x).pow(2).sum(); }
 };
 
 TEST(GradientReducer, SmallBucketsGiveBackEveryGradientAndNoneForAnUnreachedParameter) {

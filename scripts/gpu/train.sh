@@ -61,7 +61,15 @@ else
   scripts/build-cuda.sh "${targets[@]}"
 fi
 log "built ${targets[*]} in $(( SECONDS - build_started )) s"
-nvidia-smi --query-gpu=name,memory.total --format=csv,noheader || true
+# The machine, for the log and the models' provenance notes (a dry run here has no GPU).
+machine() {
+  if command -v nvidia-smi >/dev/null; then
+    nvidia-smi --query-gpu=name --format=csv,noheader | head -1
+  else
+    echo "the CPU of $(hostname) ($(nproc) cores)"
+  fi
+}
+log "on $(machine)"
 
 if [[ $what == bench ]]; then
   for precision in bf16 fp32; do
@@ -120,7 +128,7 @@ last_row() { awk -F, 'NR > 1 { e = $2; s = $4 } END { print e + 0, s + 0 }' "$1/
 note_of() {
   local run=$1
   read -r epochs seconds < <(last_row "$run")
-  echo "scripts/gpu/train.sh $what on $(nvidia-smi --query-gpu=name --format=csv,noheader | head -1), $(date -u +%F): $epochs epochs in ${seconds%.*} s of training; docs/training.md"
+  echo "scripts/gpu/train.sh $what on $(machine), $(date -u +%F): $epochs epochs in ${seconds%.*} s of training; docs/training.md"
 }
 
 status=0

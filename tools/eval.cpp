@@ -15,7 +15,7 @@
 
 #include "dancepro/audio/decode.hpp"
 #include "dancepro/eval/amateur_manifest.hpp"
-#include "dancepro/eval/dance_set.hpp"
+#include "dancepro/eval/position_set.hpp"
 #include "dancepro/eval/set_metrics.hpp"
 #include "dancepro/eval/set_report.hpp"
 #include "dancepro/io/atomic_file.hpp"
@@ -42,7 +42,7 @@ struct Predictions {
 };
 
 // The set as `enhance` made it, and its label.
-std::pair<DanceSet, SetLabel> predicted_set(const Predictions& p, const AmateurManifest& manifest, const DanceSet& input) {
+std::pair<PositionSet, SetLabel> predicted_set(const Predictions& p, const AmateurManifest& manifest, const PositionSet& input) {
   SetLabel label;
   label.alignment = "the predicted alignment (per music frame, the amateur frame shown); poses in music time";
   label.alignment_key = "predicted";
@@ -71,8 +71,8 @@ std::pair<DanceSet, SetLabel> predicted_set(const Predictions& p, const AmateurM
 }
 
 // `--feedback DIR`: the dancer's feedback for every dance (pipeline/feedback_set.hpp).
-void write_feedback(const std::string& dir, const AmateurManifest& manifest, const DanceSet& input,
-                    const DanceSet& enhanced, const Predictions& p) {
+void write_feedback(const std::string& dir, const AmateurManifest& manifest, const PositionSet& input,
+                    const PositionSet& enhanced, const Predictions& p) {
 #ifdef DANCEPRO_TOOL_WITH_TORCH
   const bool has_path = !p.pred_dir.empty() || p.mode != "spatial";
   dancepro::pipeline::write_set_feedback(dir, manifest, dancepro::pipeline::set_feedback(input, enhanced, has_path));
@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
     }
 
     const AmateurManifest manifest = read_amateur_manifest(manifest_path, amateur_dir);
-    const DanceSetOptions set_options{.joint_map = joint_map,
+    const PositionSetOptions set_options{.joint_map = joint_map,
                                       .music_beats = !no_beat_align && dancepro::audio::have_decoder()};
     // Errors about one dance name its file; one about the set as a whole names the manifest.
     const auto about_the_manifest = [&](auto&& compute) {
@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
         throw dancepro::Error(manifest_path, e.message());
       }
     };
-    const DanceSet input = about_the_manifest([&] { return load_dance_set(manifest, set_options); });
+    const PositionSet input = about_the_manifest([&] { return load_position_set(manifest, set_options); });
     const SetMetrics untouched = about_the_manifest([&] { return evaluate_set(input, options); });
     if (!*pred && !*model) {
       if (!markdown_path.empty()) throw dancepro::Error("--markdown compares rows: give --pred DIR or --model DIR");

@@ -14,6 +14,7 @@
 // writes nothing.
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -38,11 +39,54 @@ namespace {
 
 using namespace dancepro;
 
+// The kinds of each input, listed once: --kind is parsed into them (and --help lists them) from
+// these tables; below, only the enums are compared.
+enum class MusicKind { Mel, Db, Norm, Clip, Onset, Beats };
+enum class DanceKind { Directions, Motion, Kinetic };
+
+template <class Kind>
+struct KindName {
+  const char* name;  // the --kind spelling
+  Kind kind;
+};
+
+constexpr std::array<KindName<MusicKind>, 6> kMusicKinds = {{{"mel", MusicKind::Mel},
+                                                             {"db", MusicKind::Db},
+                                                             {"norm", MusicKind::Norm},
+                                                             {"clip", MusicKind::Clip},
+                                                             {"onset", MusicKind::Onset},
+                                                             {"beats", MusicKind::Beats}}};
+constexpr std::array<KindName<DanceKind>, 3> kDanceKinds = {
+    {{"directions", DanceKind::Directions}, {"motion", DanceKind::Motion}, {"kinetic", DanceKind::Kinetic}}};
+
+template <class Kind, std::size_t N>
+const char* name_of(const std::array<KindName<Kind>, N>& kinds, Kind kind) {
+  for (const auto& k : kinds)
+    if (k.kind == kind) return k.name;
+  return "?";
+}
+
+// "a|b|c", for --help.
+template <class Kind, std::size_t N>
+std::string spellings(const std::array<KindName<Kind>, N>& kinds) {
+  std::string out;
+  for (const auto& k : kinds) out += (out.empty() ? "" : "|") + std::string(k.name);
+  return out;
+}
+
+// `text` as a kind of this input; otherwise the tool's one error line.
+template <class Kind, std::size_t N>
+Kind parse_kind(const std::array<KindName<Kind>, N>& kinds, const std::string& text) {
+  for (const auto& k : kinds)
+    if (text == k.name) return k.kind;
+  throw Error("--kind " + text + ": not a kind of this input");
+}
+
 struct MusicRequest {
   std::string song;
   std::string preset = "exact";
   std::vector<std::string> overrides;
-  std::string kind = "mel";
+  MusicKind kind = MusicKind::Mel;
   std::optional<double> fps;            // none: the preset's
   std::optional<std::int64_t> frames;   // for kind "clip"
   std::string out;
@@ -57,8 +101,10 @@ void require_finite(std::span<const float> values, const std::string& input, con
                              ": the input's numbers are too large for float32 features");
 }
 
+const char* kind_name(const MusicRequest& r) { return name_of(kMusicKinds, r.kind); }
+
 void write_frames_by_bands(const MusicRequest& r, const audio::Spectrogram& s) {
-  require_finite(std::span<const float>(s.data(), static_cast<std::size_t>(s.size())), r.song, r.kind);
+  require_finite(std::span<const float>(s.data(), static_cast<std::size_t>(s.size())), r.song, kind_name(r));
   // Column-major bands × frames is C-order frames × bands.
   const std::int64_t shape[] = {s.cols(), s.rows()};
   io::write_npy(r.out, io::DType::Float32, shape, s.data());
@@ -67,7 +113,7 @@ void write_frames_by_bands(const MusicRequest& r, const audio::Spectrogram& s) {
 // Computes the requested kind from the decoded song and writes it.
 void compute_and_write(const audio::Audio& song, const audio::FeaturePreset& preset,
                        const MusicRequest& r) {
-  if (r.kind == "clip") {
+  if (r.kind == MusicKind::Clip) {
     const audio::Spectrogram clip = audio::music_features_for_dance(song, preset, *r.frames);
     write_frames_by_bands(r, clip);
     std::printf("%s: %lld frames x %lld bands (%s, clip) -> %s\n", r.song.c_str(),
@@ -76,19 +122,19 @@ void compute_and_write(const audio::Audio& song, const audio::FeaturePreset& pre
     return;
   }
   const audio::Spectrogram mel = audio::preset_mel(song, preset);
-  if (r.kind == "mel" || r.kind == "db" || r.kind == "norm") {
+  if (r.kind == MusicKind::Mel || r.kind == MusicKind::Db || r.kind == MusicKind::Norm) {
     audio::Spectrogram out = mel;
-    if (r.kind != "mel") out = audio::preset_db(mel, preset);
-    if (r.kind == "norm") out = audio::normalize_clip(out);
+    if (r.kind != MusicKind::Mel) out = audio::preset_db(mel, preset);
+    if (r.kind == MusicKind::Norm) out = audio::normalize_clip(out);
     write_frames_by_bands(r, out);
     std::printf("%s: %lld frames x %lld bands (%s, %s) -> %s\n", r.song.c_str(),
                 static_cast<long long>(out.cols()), static_cast<long long>(out.rows()),
-                preset.name.c_str(), r.kind.c_str(), r.out.c_str());
+                preset.name.c_str(), kind_name(r), r.out.c_str());
     return;
   }
   const std::vector<float> onset = audio::preset_onset(audio::preset_db(mel, preset), preset);
-  if (r.kind == "onset") {
-    require_finite(onset, r.song, r.kind);
+  if (r.kind == MusicKind::Onset) {
+    require_finite(onset, r.song, kind_name(r));
     const std::int64_t shape[] = {static_cast<std::int64_t>(onset.size())};
     io::write_npy<float>(r.out, onset, shape);
     std::printf("%s: onset strength of %zu frames (%s) -> %s\n", r.song.c_str(), onset.size(),
@@ -117,7 +163,7 @@ int write_music_features(const MusicRequest& r) {
     overrides.push_back("fps=" + exact_text(*r.fps));
   }
   const audio::FeaturePreset preset = audio::load_feature_preset(r.preset, overrides);
-  if (r.kind == "clip") {
+  if (r.kind == MusicKind::Clip) {
     if (!r.frames) throw Error("--kind clip needs --frames F (the dance's frame count)");
     // The clip holds F frames of every band, sized from this number before anything is read: a
     // dance longer than the BVH reader takes cannot exist, so that is the limit.
@@ -137,7 +183,7 @@ int write_music_features(const MusicRequest& r) {
 
 struct DanceRequest {
   std::string bvh;
-  std::string kind = "directions";
+  DanceKind kind = DanceKind::Directions;
   std::string skeleton = "auto";  // a preset, a map file, or auto-detection among the presets
   std::string out;
 };
@@ -148,10 +194,12 @@ motion::JointMap joint_map_for(const motion::Skeleton& skeleton, const DanceRequ
   throw Error(r.bvh, "no skeleton preset matches this hierarchy: give --skeleton MAP.yaml");
 }
 
+const char* kind_name(const DanceRequest& r) { return name_of(kDanceKinds, r.kind); }
+
 void write_frames_by_channels(const DanceRequest& r, std::span<const double> values,
                               std::int64_t channels) {
   const std::vector<float> narrowed(values.begin(), values.end());
-  require_finite(narrowed, r.bvh, r.kind);
+  require_finite(narrowed, r.bvh, kind_name(r));
   const std::int64_t shape[] = {static_cast<std::int64_t>(values.size()) / channels, channels};
   io::write_npy<float>(r.out, narrowed, shape);
 }
@@ -163,12 +211,12 @@ void compute_and_write(const DanceRequest& r) {
   const std::vector<Eigen::Vector3d> positions = motion::select_canonical(
       motion::global_positions(dance), dance.joint_count(), canonical);
   const auto frames = static_cast<long long>(dance.frames);
-  if (r.kind == "directions") {
+  if (r.kind == DanceKind::Directions) {
     const auto lengths = motion::canonical_bone_lengths(dance.skeleton, canonical);
     const auto directions = motion::bone_directions(positions, lengths);
     const std::span<const double> flat(directions.front().data(), 3 * directions.size());
     write_frames_by_channels(r, flat, motion::kBoneDirectionChannels);
-  } else if (r.kind == "motion") {
+  } else if (r.kind == DanceKind::Motion) {
     write_frames_by_channels(r, motion::motion_features(positions), motion::kMotionFeatureChannels);
   } else {
     std::vector<int> joints(motion::kCanonicalJointCount);
@@ -178,11 +226,11 @@ void compute_and_write(const DanceRequest& r) {
     const Eigen::VectorXd features =
         eval::kinetic_features(positions, motion::kCanonicalJointCount, joints, options);
     const std::vector<float> narrowed(features.data(), features.data() + features.size());
-    require_finite(narrowed, r.bvh, r.kind);
+    require_finite(narrowed, r.bvh, kind_name(r));
     const std::int64_t shape[] = {features.size()};
     io::write_npy<float>(r.out, narrowed, shape);
   }
-  std::printf("%s: %s of %lld frames -> %s\n", r.bvh.c_str(), r.kind.c_str(), frames,
+  std::printf("%s: %s of %lld frames -> %s\n", r.bvh.c_str(), kind_name(r), frames,
               r.out.c_str());
 }
 
@@ -216,26 +264,20 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--set", music.overrides, "preset overrides, key=value (e.g. stft.hop=512)");
   app.add_option("--kind", kind,
-                 "--music: mel|db|norm|clip|onset|beats (default mel); "
-                 "--dance: directions|motion|kinetic (default directions)");
+                 "--music: " + spellings(kMusicKinds) + " (default " + name_of(kMusicKinds, music.kind) +
+                     "); --dance: " + spellings(kDanceKinds) + " (default " + name_of(kDanceKinds, dance.kind) + ")");
   app.add_option("--fps", music.fps, "motion frame rate (exact: hop = sample_rate / fps)");
   app.add_option("--frames", music.frames, "the dance's frame count (for --kind clip)");
   app.add_option("--out", out, "the .npy file to write")->required();
 
   return dancepro::io::run_tool(app, argc, argv, [&] {
-    const auto check_kind = [&](std::string& target, std::initializer_list<const char*> kinds) {
-      if (!kind.empty()) target = kind;
-      for (const char* k : kinds)
-        if (target == k) return;
-      throw dancepro::Error("--kind " + target + ": not a kind of this input");
-    };
     if (*music_option) {
-      check_kind(music.kind, {"mel", "db", "norm", "clip", "onset", "beats"});
+      if (!kind.empty()) music.kind = parse_kind(kMusicKinds, kind);
       music.out = out;
       return write_music_features(music);
     }
     if (*dance_option) {
-      check_kind(dance.kind, {"directions", "motion", "kinetic"});
+      if (!kind.empty()) dance.kind = parse_kind(kDanceKinds, kind);
       dance.out = out;
       return write_dance_features(dance);
     }

@@ -11,5 +11,6 @@ target_sources(dancepro PRIVATE
   augment_dance.cpp
   dance_inputs.cpp
   manifest.cpp
+  manifest_reader.cpp
   augment_job.cpp
 )

@@ -10,8 +10,8 @@
 #include "dancepro/data/octahedral.hpp"
 #include "dancepro/io/config.hpp"
 #include "dancepro/io/error.hpp"
-#include "dancepro/nn/model_file.hpp"
 #include "dancepro/nn/safetensors.hpp"
+#include "cache_tensors.hpp"
 
 namespace dancepro::data {
 namespace {
@@ -20,6 +20,8 @@ constexpr const char* kSchema = "dancepro-training-cache";
 constexpr const char* kVersion = "1";
 
 using Json = nlohmann::json;
+using cache_format::Counts;
+using cache_format::Tensor;
 
 // ---- writing ------------------------------------------------------------------------------
 
@@ -55,10 +57,19 @@ void append_root_track(std::span<const float> root, std::vector<float>& starts,
   }
 }
 
+// `values` as tensor `tensor` of the cache, in the table's shape (cache_tensors.hpp).
 template <class T>
-torch::Tensor tensor_of(const std::vector<T>& values, std::vector<std::int64_t> shape,
-                        torch::ScalarType type) {
-  return torch::from_blob(const_cast<T*>(values.data()), shape, torch::TensorOptions(type)).clone();
+void add_values(nn::TensorFile& file, Tensor tensor, const std::vector<T>& values, const Counts& counts) {
+  const auto& spec = cache_format::kTensors[static_cast<std::size_t>(tensor)];
+  const std::vector<std::int64_t> shape = cache_format::shape_of(spec, counts);
+  std::int64_t size = 1;
+  for (const std::int64_t n : shape) size *= n;
+  if (size != static_cast<std::int64_t>(values.size()))
+    throw std::logic_error(std::string("write_cache: ") + std::to_string(values.size()) + " values for tensor '" +
+                           spec.name + "' of " + std::to_string(size));
+  const auto type = c10::CppTypeToScalarType<T>::value;
+  const torch::Tensor t = torch::from_blob(const_cast<T*>(values.data()), shape, torch::TensorOptions(type)).clone();
+  cache_format::add_tensor(file, tensor, t, counts);
 }
 
 struct QuantisedSong {
@@ -110,33 +121,6 @@ void check_set(const DanceSet& set, const CacheOptions& options) {
 }
 
 // ---- reading ------------------------------------------------------------------------------
-
-const torch::Tensor& tensor_named(const nn::TensorFile& file, const std::string& name,
-                                  const std::string& origin) {
-  for (const auto& [n, t] : file.tensors)
-    if (n == name) return t;
-  throw Error(origin, "training cache lacks tensor '" + name + "'");
-}
-
-// The tensors of one cache file, each checked for its dtype and its shape (`total` rows of
-// `row_shape`) before use.
-struct TensorRows {
-  const nn::TensorFile& file;
-  std::string origin;
-
-  torch::Tensor get(const std::string& name, torch::ScalarType type, std::int64_t total,
-                    std::vector<std::int64_t> row_shape) const {
-    const torch::Tensor& t = tensor_named(file, name, origin);
-    std::vector<std::int64_t> shape = {total};
-    shape.insert(shape.end(), row_shape.begin(), row_shape.end());
-    if (t.scalar_type() != type || t.sizes().vec() != shape)
-      throw Error(origin, "tensor '" + name + "' has dtype " +
-                              std::string(c10::toString(t.scalar_type())) + " and shape " +
-                              c10::str(t.sizes()) + ", expected " + c10::toString(type) + " " +
-                              c10::str(c10::IntArrayRef(shape)));
-    return t;
-  }
-};
 
 std::vector<float> decode_directions(const torch::Tensor& codes, std::int64_t first,
                                      std::int64_t frames, int bits) {
@@ -203,6 +187,44 @@ Json index_of(const nn::TensorFile& file, const std::string& origin) {
   }
 }
 
+// The row counts of a cache read back, from its index; copies name their professional by index.
+Counts counts_of(const Json& index, const std::string& origin) {
+  Counts c;
+  c.direction_bits = index.at("direction_bits").get<int>();
+  if (c.direction_bits < kMinOctahedralBits || c.direction_bits > kMaxOctahedralBits)
+    throw Error(origin, "training cache: direction_bits " + std::to_string(c.direction_bits) + " out of range");
+  std::vector<int> frames;
+  for (const auto& p : index.at("professionals")) {
+    frames.push_back(p.at("frames").get<int>());
+    c.professional_frames += frames.back();
+  }
+  c.professionals = static_cast<std::int64_t>(frames.size());
+  for (const auto& s : index.at("songs")) c.song_frames += s.at("frames").get<int>();
+  c.songs = static_cast<std::int64_t>(index.at("songs").size());
+  const bool recipes = index.at("amateur_storage").get<std::string>() == "recipes";
+  for (const auto& a : index.at("amateurs")) {
+    const int p = a.at("professional").get<int>();
+    if (p < 0 || p >= static_cast<int>(frames.size()))
+      throw Error(origin, "training cache: copy '" + a.at("name").get<std::string>() + "' names no professional dance");
+    if (recipes)
+      c.key_points += a.at("keys").get<int>();
+    else
+      c.copy_frames += frames[static_cast<std::size_t>(p)];
+  }
+  c.copies = static_cast<std::int64_t>(index.at("amateurs").size());
+  return c;
+}
+
+// A tensor that no cache of this storage holds is refused: the table is the whole format.
+void refuse_unknown_tensors(const nn::TensorFile& file, cache_format::Holder copies, const std::string& origin) {
+  for (const auto& [name, tensor] : file.tensors) {
+    const bool known = std::any_of(cache_format::kTensors.begin(), cache_format::kTensors.end(), [&](const auto& spec) {
+      return name == spec.name && (spec.holder == cache_format::Holder::Every || spec.holder == copies);
+    });
+    if (!known) throw Error(origin, "training cache holds an unexpected tensor '" + name + "'");
+  }
+}
+
 }  // namespace
 
 void write_cache(const std::filesystem::path& path, const DanceSet& set,
@@ -213,6 +235,19 @@ void write_cache(const std::filesystem::path& path, const DanceSet& set,
                 {"music_preset", preset_yaml(set.music_preset)},
                 {"amateur_storage",
                  options.amateurs == AmateurStorage::Recipes ? "recipes" : "directions"}};
+  Counts counts;
+  counts.direction_bits = bits;
+  counts.professionals = static_cast<std::int64_t>(set.professionals.size());
+  for (const auto& p : set.professionals) counts.professional_frames += p.frames;
+  counts.songs = static_cast<std::int64_t>(set.songs.size());
+  for (const auto& s : set.songs) counts.song_frames += s.frames;
+  counts.copies = static_cast<std::int64_t>(set.amateurs.size());
+  for (const auto& a : set.amateurs) {
+    if (options.amateurs == AmateurStorage::Recipes)
+      counts.key_points += static_cast<std::int64_t>(a.recipe->keys.size());
+    else
+      counts.copy_frames += set.professionals[a.professional].frames;
+  }
   nn::TensorFile file;
 
   std::vector<float> directions, root_starts, lengths;
@@ -223,12 +258,10 @@ void write_cache(const std::filesystem::path& path, const DanceSet& set,
     append_root_track(p.root_positions, root_starts, root_steps);
     lengths.insert(lengths.end(), p.bone_lengths.begin(), p.bone_lengths.end());
   }
-  const auto dances = static_cast<std::int64_t>(set.professionals.size());
-  const auto frames = static_cast<std::int64_t>(directions.size()) / kDirectionChannels;
-  file.tensors.emplace_back("professional.directions", octahedral_codes(directions, bits));
-  file.tensors.emplace_back("professional.root_start", tensor_of(root_starts, {dances, 3}, torch::kFloat32));
-  file.tensors.emplace_back("professional.root_steps", tensor_of(root_steps, {frames, 3}, torch::kFloat16));
-  file.tensors.emplace_back("professional.bone_lengths", tensor_of(lengths, {dances, kBoneCount}, torch::kFloat32));
+  cache_format::add_tensor(file, Tensor::ProfessionalDirections, octahedral_codes(directions, bits), counts);
+  add_values(file, Tensor::ProfessionalRootStart, root_starts, counts);
+  add_values(file, Tensor::ProfessionalRootSteps, root_steps, counts);
+  add_values(file, Tensor::ProfessionalBoneLengths, lengths, counts);
 
   std::vector<std::uint8_t> levels;
   std::vector<float> ranges;
@@ -237,11 +270,9 @@ void write_cache(const std::filesystem::path& path, const DanceSet& set,
     ranges.insert(ranges.end(), {q.low, q.high});
     index["songs"].push_back({{"song", s.song}, {"frames", s.frames}});
   }
-  const auto songs = static_cast<std::int64_t>(set.songs.size());
-  file.tensors.emplace_back("song.features", tensor_of(levels, {static_cast<std::int64_t>(levels.size()) / kMelBands, kMelBands}, torch::kUInt8));
-  file.tensors.emplace_back("song.range", tensor_of(ranges, {songs, 2}, torch::kFloat32));
+  add_values(file, Tensor::SongFeatures, levels, counts);
+  add_values(file, Tensor::SongRange, ranges, counts);
 
-  const auto copies = static_cast<std::int64_t>(set.amateurs.size());
   index["amateurs"] = Json::array();
   if (options.amateurs == AmateurStorage::Directions) {
     std::vector<float> am_directions, am_starts;
@@ -253,11 +284,10 @@ void write_cache(const std::filesystem::path& path, const DanceSet& set,
       append_root_track(a.root_positions, am_starts, am_steps);
       gt.insert(gt.end(), a.gt_index.begin(), a.gt_index.end());
     }
-    const auto am_frames = static_cast<std::int64_t>(gt.size());
-    file.tensors.emplace_back("stored.directions", octahedral_codes(am_directions, bits));
-    file.tensors.emplace_back("stored.root_start", tensor_of(am_starts, {copies, 3}, torch::kFloat32));
-    file.tensors.emplace_back("stored.root_steps", tensor_of(am_steps, {am_frames, 3}, torch::kFloat16));
-    file.tensors.emplace_back("stored.gt_index", tensor_of(gt, {am_frames}, torch::kFloat64));
+    cache_format::add_tensor(file, Tensor::StoredDirections, octahedral_codes(am_directions, bits), counts);
+    add_values(file, Tensor::StoredRootStart, am_starts, counts);
+    add_values(file, Tensor::StoredRootSteps, am_steps, counts);
+    add_values(file, Tensor::StoredGtIndex, gt, counts);
   } else {
     std::vector<std::int32_t> keys;
     std::vector<double> shifted;
@@ -270,11 +300,10 @@ void write_cache(const std::filesystem::path& path, const DanceSet& set,
       weights.insert(weights.end(), r.weights.begin(), r.weights.end());
       for (const auto& u : r.pull) pulls.insert(pulls.end(), u.begin(), u.end());
     }
-    const auto key_count = static_cast<std::int64_t>(keys.size());
-    file.tensors.emplace_back("recipe.keys", tensor_of(keys, {key_count}, torch::kInt32));
-    file.tensors.emplace_back("recipe.shifted_keys", tensor_of(shifted, {key_count}, torch::kFloat64));
-    file.tensors.emplace_back("recipe.weights", tensor_of(weights, {key_count, kRecipeBones}, torch::kFloat32));
-    file.tensors.emplace_back("recipe.pull", tensor_of(pulls, {copies, kRecipeBones, 3}, torch::kFloat32));
+    add_values(file, Tensor::RecipeKeys, keys, counts);
+    add_values(file, Tensor::RecipeShiftedKeys, shifted, counts);
+    add_values(file, Tensor::RecipeWeights, weights, counts);
+    add_values(file, Tensor::RecipePull, pulls, counts);
   }
 
   file.metadata = {{"schema", kSchema},
@@ -288,23 +317,22 @@ DanceSet read_cache(const std::filesystem::path& path) {
   const std::string origin = path.string();
   const nn::TensorFile file = nn::read_tensor_file(path);
   const Json index = index_of(file, origin);
-  const TensorRows rows{file, origin};
   DanceSet set;
   try {
-    const int bits = index.at("direction_bits").get<int>();
-    if (bits < kMinOctahedralBits || bits > kMaxOctahedralBits)
-      throw Error(origin, "training cache: direction_bits " + std::to_string(bits) + " out of range");
-    const auto code_type = bits <= 8 ? torch::kInt8 : torch::kInt16;
-    nn::apply_config_text(audio::feature_preset_schema(set.music_preset),
+    const Counts counts = counts_of(index, origin);
+    const auto tensor = [&](Tensor t) -> const torch::Tensor& { return cache_format::tensor_of(file, t, counts, origin); };
+    const int bits = counts.direction_bits;
+    io::apply_config_text(audio::feature_preset_schema(set.music_preset),
                           index.at("music_preset").get<std::string>(), origin + " (music preset)");
+    const std::string storage = index.at("amateur_storage").get<std::string>();
+    if (storage != "directions" && storage != "recipes")
+      throw Error(origin, "training cache: unknown amateur storage '" + storage + "'");
+    refuse_unknown_tensors(file, storage == "recipes" ? cache_format::Holder::RecipeCopies : cache_format::Holder::StoredCopies, origin);
 
-    std::int64_t frames = 0;
-    for (const auto& p : index.at("professionals")) frames += p.at("frames").get<int>();
-    const auto dances = static_cast<std::int64_t>(index.at("professionals").size());
-    const auto codes = rows.get("professional.directions", code_type, frames, {kBoneCount, 2});
-    const auto starts = rows.get("professional.root_start", torch::kFloat32, dances, {3});
-    const auto steps = rows.get("professional.root_steps", torch::kFloat16, frames, {3});
-    const auto lengths = rows.get("professional.bone_lengths", torch::kFloat32, dances, {kBoneCount});
+    const auto& codes = tensor(Tensor::ProfessionalDirections);
+    const auto& starts = tensor(Tensor::ProfessionalRootStart);
+    const auto& steps = tensor(Tensor::ProfessionalRootSteps);
+    const auto& lengths = tensor(Tensor::ProfessionalBoneLengths);
     std::int64_t first = 0;
     for (const auto& p : index.at("professionals")) {
       ProfessionalDance dance;
@@ -320,11 +348,8 @@ DanceSet read_cache(const std::filesystem::path& path) {
       set.professionals.push_back(std::move(dance));
     }
 
-    std::int64_t song_frames = 0;
-    for (const auto& s : index.at("songs")) song_frames += s.at("frames").get<int>();
-    const auto songs = static_cast<std::int64_t>(index.at("songs").size());
-    const auto levels = rows.get("song.features", torch::kUInt8, song_frames, {kMelBands});
-    const auto ranges = rows.get("song.range", torch::kFloat32, songs, {2});
+    const auto& levels = tensor(Tensor::SongFeatures);
+    const auto& ranges = tensor(Tensor::SongRange);
     first = 0;
     for (const auto& s : index.at("songs")) {
       SongFeatures song;
@@ -339,22 +364,13 @@ DanceSet read_cache(const std::filesystem::path& path) {
       set.songs.push_back(std::move(song));
     }
 
-    const std::string storage = index.at("amateur_storage").get<std::string>();
     const auto& amateurs = index.at("amateurs");
-    const auto copies = static_cast<std::int64_t>(amateurs.size());
-    const auto frames_of = [&](const Json& a) {
-      const int p = a.at("professional").get<int>();
-      if (p < 0 || p >= static_cast<int>(set.professionals.size()))
-        throw Error(origin, "training cache: copy '" + a.at("name").get<std::string>() + "' names no professional dance");
-      return set.professionals[p].frames;
-    };
+    const auto frames_of = [&](const Json& a) { return set.professionals[a.at("professional").get<std::size_t>()].frames; };
     if (storage == "directions") {
-      std::int64_t am_frames = 0;
-      for (const auto& a : amateurs) am_frames += frames_of(a);
-      const auto am_codes = rows.get("stored.directions", code_type, am_frames, {kBoneCount, 2});
-      const auto am_starts = rows.get("stored.root_start", torch::kFloat32, copies, {3});
-      const auto am_steps = rows.get("stored.root_steps", torch::kFloat16, am_frames, {3});
-      const auto gt = rows.get("stored.gt_index", torch::kFloat64, am_frames, {});
+      const auto& am_codes = tensor(Tensor::StoredDirections);
+      const auto& am_starts = tensor(Tensor::StoredRootStart);
+      const auto& am_steps = tensor(Tensor::StoredRootSteps);
+      const auto& gt = tensor(Tensor::StoredGtIndex);
       first = 0;
       for (const auto& a : amateurs) {
         AmateurCopy copy = copy_named(a);
@@ -366,13 +382,11 @@ DanceSet read_cache(const std::filesystem::path& path) {
         first += n;
         set.amateurs.push_back(std::move(copy));
       }
-    } else if (storage == "recipes") {
-      std::int64_t key_count = 0;
-      for (const auto& a : amateurs) key_count += a.at("keys").get<int>();
-      const auto keys = rows.get("recipe.keys", torch::kInt32, key_count, {});
-      const auto shifted = rows.get("recipe.shifted_keys", torch::kFloat64, key_count, {});
-      const auto weights = rows.get("recipe.weights", torch::kFloat32, key_count, {kRecipeBones});
-      const auto pulls = rows.get("recipe.pull", torch::kFloat32, copies, {kRecipeBones, 3});
+    } else {
+      const auto& keys = tensor(Tensor::RecipeKeys);
+      const auto& shifted = tensor(Tensor::RecipeShiftedKeys);
+      const auto& weights = tensor(Tensor::RecipeWeights);
+      const auto& pulls = tensor(Tensor::RecipePull);
       first = 0;
       for (const auto& a : amateurs) {
         AmateurCopy copy = copy_named(a);
@@ -390,8 +404,6 @@ DanceSet read_cache(const std::filesystem::path& path) {
         first += k;
         set.amateurs.push_back(std::move(copy));
       }
-    } else {
-      throw Error(origin, "training cache: unknown amateur storage '" + storage + "'");
     }
   } catch (const Json::exception& e) {
     throw Error(origin, std::string("training cache index: ") + e.what());
@@ -408,7 +420,7 @@ CacheSummary summarise_cache(const std::filesystem::path& path) {
     summary.description = it->second;
   try {
     audio::FeaturePreset preset;
-    nn::apply_config_text(audio::feature_preset_schema(preset),
+    io::apply_config_text(audio::feature_preset_schema(preset),
                           index.at("music_preset").get<std::string>(), origin + " (music preset)");
     summary.music_preset = preset.name;
     summary.direction_bits = index.at("direction_bits").get<int>();

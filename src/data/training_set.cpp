@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <map>
 
-#include "dancepro/data/music_features.hpp"
+#include "dancepro/data/amateur_resynthesis.hpp"
+#include "dancepro/data/song_features.hpp"
 #include "dancepro/data/network_inputs.hpp"
 #include "dancepro/io/error.hpp"
 #include "parallel_for.hpp"

@@ -9,7 +9,7 @@ target_sources(dancepro PRIVATE
   geometric_features.cpp
   beat_align.cpp
   amateur_manifest.cpp
-  dance_set.cpp
+  position_set.cpp
   set_metrics.cpp
   set_report.cpp
 )

@@ -79,7 +79,7 @@ DanceFeatures checked_features_of(const DancePositions& dance, const EvalOptions
 
 }  // namespace
 
-SetMetrics evaluate_set(const DanceSet& set, const EvalOptions& options) {
+SetMetrics evaluate_set(const PositionSet& set, const EvalOptions& options) {
   if (set.amateurs.empty()) throw Error("evaluation: no dances to evaluate");
   SetMetrics result;
   std::vector<std::int64_t> frames;

@@ -147,6 +147,20 @@ std::string value_text(const ConfigField& field) {
   return out.c_str();
 }
 
+// "a.b=value" overrides from a YAML map, scalars and lists emitted back as YAML.
+void flatten(const YAML::Node& node, const std::string& path, std::vector<std::string>& out) {
+  if (node.IsMap()) {
+    for (const auto& entry : node) {
+      const std::string key = entry.first.as<std::string>();
+      flatten(entry.second, path.empty() ? key : path + "." + key, out);
+    }
+    return;
+  }
+  YAML::Emitter value;
+  value << YAML::Flow << node;
+  out.push_back(path + "=" + value.c_str());
+}
+
 }  // namespace
 
 void load_config(const ConfigSchema& schema, const std::filesystem::path& file,
@@ -214,6 +228,24 @@ std::string dump_config(const ConfigSchema& schema, bool with_comments) {
     out << indent << parts.back() << ": " << value_text(field) << "\n";
   }
   return out.str();
+}
+
+void apply_config_text(const ConfigSchema& schema, const std::string& yaml,
+                       const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::ParserException& e) {
+    throw Error(origin, "invalid YAML config: " + e.msg);
+  }
+  if (!root.IsMap()) throw Error(origin, "the stored config is not a map of keys");
+  std::vector<std::string> overrides;
+  flatten(root, "", overrides);
+  try {
+    load_config(schema, {}, overrides);
+  } catch (const Error& e) {
+    throw Error(origin, "stored config: " + e.file() + ": " + e.message());
+  }
 }
 
 }  // namespace dancepro::io

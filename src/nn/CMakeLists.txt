@@ -2,7 +2,7 @@
 target_sources(dancepro_torch PRIVATE
   device.cpp
   network_config.cpp
-  attention_band.cpp
+  band_mask.cpp
   band_attention.cpp
   weight_init.cpp
   transformer.cpp

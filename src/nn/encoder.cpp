@@ -10,8 +10,8 @@
 namespace dancepro::nn {
 namespace {
 
-torch::Tensor activate(const torch::Tensor& x, bool leaky, double slope) {
-  return leaky ? torch::leaky_relu(x, slope) : torch::relu(x);
+torch::Tensor activate(const torch::Tensor& x, ConvActivation activation, double slope) {
+  return activation == ConvActivation::LeakyRelu ? torch::leaky_relu(x, slope) : torch::relu(x);
 }
 
 }  // namespace
@@ -26,15 +26,16 @@ ConvBlockImpl::ConvBlockImpl(int in_channels, int out_channels, int stride,
                              const ConvStackConfig& config)
     : pad_left_((config.kernel - 1) / 2),
       pad_right_(config.kernel / 2),
-      leaky_(config.activation == "leaky_relu"),
+      activation_(conv_activation(config)),
       slope_(config.leaky_slope) {
   conv = register_module("conv", torch::nn::Conv1d(torch::nn::Conv1dOptions(
                                                        in_channels, out_channels, config.kernel)
                                                        .stride(stride)));
   kaiming_init(conv->weight, conv->bias);
-  if (config.norm == "batch")
+  const ConvNorm norm = conv_norm(config);
+  if (norm == ConvNorm::Batch)
     batch_norm = register_module("norm", torch::nn::BatchNorm1d(out_channels));
-  else if (config.norm == "instance")
+  else if (norm == ConvNorm::Instance)
     instance_norm = register_module(
         "norm", torch::nn::InstanceNorm1d(torch::nn::InstanceNorm1dOptions(out_channels).affine(true)));
 }
@@ -45,7 +46,7 @@ torch::Tensor ConvBlockImpl::forward(const torch::Tensor& x) {
       conv(F::pad(x, F::PadFuncOptions({pad_left_, pad_right_}).mode(torch::kReflect)));
   if (batch_norm) y = batch_norm(y);
   if (instance_norm) y = instance_norm(y);
-  return activate(y, leaky_, slope_);
+  return activate(y, activation_, slope_);
 }
 
 EncoderImpl::EncoderImpl(const ConvStackConfig& convs_config, const TransformerConfig& transformer_config,
@@ -53,7 +54,7 @@ EncoderImpl::EncoderImpl(const ConvStackConfig& convs_config, const TransformerC
                          PaddedOutput padded_output)
     : in_channels_(convs_config.in_channels),
       width_(convs_config.widths.back()),
-      leaky_(convs_config.activation == "leaky_relu"),
+      activation_(conv_activation(convs_config)),
       slope_(convs_config.leaky_slope),
       padded_output_(padded_output) {
   strides_ = convs_config.strides;
@@ -115,7 +116,7 @@ torch::Tensor EncoderImpl::forward(const torch::Tensor& features, const torch::T
     }
     x = x.transpose(1, 2);
   } else {
-    x = activate(linear(features.transpose(1, 2)), leaky_, slope_);  // [B, T̄, d]
+    x = activate(linear(features.transpose(1, 2)), activation_, slope_);  // [B, T̄, d]
     if (const int factor = downsampling(); factor > 1)
       x = torch::avg_pool1d(x.transpose(1, 2), {factor}, {factor}).transpose(1, 2);
   }

@@ -1,7 +1,6 @@
 #include "dancepro/nn/model_file.hpp"
 
 #include <torch/torch.h>
-#include <yaml-cpp/yaml.h>
 
 #include <set>
 #include <vector>
@@ -18,20 +17,6 @@ std::vector<std::pair<std::string, torch::Tensor>> state_of(const torch::nn::Mod
   for (const auto& item : module.named_parameters(/*recurse=*/true)) state.emplace_back(item.key(), item.value());
   for (const auto& item : module.named_buffers(/*recurse=*/true)) state.emplace_back(item.key(), item.value());
   return state;
-}
-
-// "model.a.b=value" overrides from a YAML map, scalars and lists emitted back as YAML.
-void flatten(const YAML::Node& node, const std::string& path, std::vector<std::string>& out) {
-  if (node.IsMap()) {
-    for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
-      flatten(entry.second, path.empty() ? key : path + "." + key, out);
-    }
-    return;
-  }
-  YAML::Emitter value;
-  value << YAML::Flow << node;
-  out.push_back(path + "=" + value.c_str());
 }
 
 }  // namespace
@@ -73,24 +58,6 @@ std::map<std::string, std::string> load_module(torch::nn::Module& module,
 
 std::map<std::string, std::string> read_model_metadata(const std::filesystem::path& path) {
   return read_tensor_file(path).metadata;
-}
-
-void apply_config_text(const io::ConfigSchema& schema, const std::string& yaml,
-                       const std::string& origin) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
-    throw Error(origin, "invalid YAML config: " + e.msg);
-  }
-  if (!root.IsMap()) throw Error(origin, "the stored config is not a map of keys");
-  std::vector<std::string> overrides;
-  flatten(root, "", overrides);
-  try {
-    io::load_config(schema, {}, overrides);
-  } catch (const Error& e) {
-    throw Error(origin, "stored config: " + e.file() + ": " + e.message());
-  }
 }
 
 }  // namespace dancepro::nn

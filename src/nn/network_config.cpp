@@ -8,6 +8,28 @@
 namespace dancepro::nn {
 namespace {
 
+template <class Enum, std::size_t N>
+std::vector<std::string> names_of(const std::array<ConfigChoice<Enum>, N>& choices) {
+  std::vector<std::string> names;
+  for (const auto& c : choices) names.push_back(c.name);
+  return names;
+}
+
+[[noreturn]] void fail(const std::string& path, const std::string& message) {
+  throw Error(path + ": " + message);
+}
+
+// `text` as its enum; otherwise "PATH: expected a, b or c, got 'text'".
+template <class Enum, std::size_t N>
+Enum parse_choice(const std::array<ConfigChoice<Enum>, N>& choices, const std::string& text, const std::string& path) {
+  std::string expected;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (text == choices[i].name) return choices[i].value;
+    expected += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string(choices[i].name);
+  }
+  fail(path, "expected " + expected + ", got '" + text + "'");
+}
+
 void add_conv_stack(io::ConfigSchema& schema, const std::string& prefix, ConvStackConfig& c,
                     const std::string& what) {
   schema.emplace_back(prefix + ".in_channels", &c.in_channels,
@@ -17,9 +39,9 @@ void add_conv_stack(io::ConfigSchema& schema, const std::string& prefix, ConvSta
   schema.emplace_back(prefix + ".kernel", &c.kernel,
                       "conv kernel size (reflection padding (k-1)/2 left, k/2 right)");
   schema.emplace_back(prefix + ".norm", &c.norm, "norm after each conv",
-                      std::vector<std::string>{"none", "batch", "instance"});
+                      names_of(kConvNorms));
   schema.emplace_back(prefix + ".activation", &c.activation, "activation after each conv",
-                      std::vector<std::string>{"relu", "leaky_relu"});
+                      names_of(kConvActivations));
   schema.emplace_back(prefix + ".leaky_slope", &c.leaky_slope, "negative slope of leaky_relu");
 }
 
@@ -31,7 +53,7 @@ void add_transformer(io::ConfigSchema& schema, TransformerConfig& c) {
   schema.emplace_back("model.transformer.dropout", &c.dropout,
                       "dropout on attention probabilities, sublayer outputs and feed-forward");
   schema.emplace_back("model.transformer.activation", &c.activation,
-                      "feed-forward activation", std::vector<std::string>{"relu", "gelu"});
+                      "feed-forward activation", names_of(kFeedForwardActivations));
 }
 
 void add_attention(io::ConfigSchema& schema, AttentionConfig& c) {
@@ -41,10 +63,6 @@ void add_attention(io::ConfigSchema& schema, AttentionConfig& c) {
                       "additive score outside the band (the authors' -1e5)");
   schema.emplace_back("model.attention.band_symmetric", &c.band_symmetric,
                       "true: |i-j| < delta (the paper); false: j-i in [-delta, delta-1] (the code)");
-}
-
-[[noreturn]] void fail(const std::string& path, const std::string& message) {
-  throw Error(path + ": " + message);
 }
 
 void check_positive(const std::vector<int>& values, const std::string& path) {
@@ -61,6 +79,8 @@ void validate_convs(const ConvStackConfig& c, const std::string& prefix) {
          "expected " + std::to_string(c.widths.size()) + " values, one per width");
   check_positive(c.strides, prefix + ".strides");
   if (c.kernel <= 0) fail(prefix + ".kernel", "must be positive");
+  conv_norm(c, prefix);
+  conv_activation(c, prefix);
 }
 
 void validate_transformer(const TransformerConfig& c, int d_model) {
@@ -69,6 +89,7 @@ void validate_transformer(const TransformerConfig& c, int d_model) {
     fail("model.transformer.heads", "must divide the model width " + std::to_string(d_model));
   if (c.feedforward <= 0) fail("model.transformer.feedforward", "must be positive");
   if (c.dropout < 0.0 || c.dropout >= 1.0) fail("model.transformer.dropout", "must be in [0, 1)");
+  feedforward_activation(c);
 }
 
 void validate_attention(const AttentionConfig& c) {
@@ -112,7 +133,7 @@ io::ConfigSchema enhance_net_schema(EnhanceNetConfig& config) {
   schema.emplace_back("model.alignment", &config.alignment,
                       "the warp it is trained and run with: dtw (the paper's model), best_match "
                       "(W/O DTW) or none (W/O Alignment: the identity)",
-                      std::vector<std::string>{"dtw", "best_match", "none"});
+                      names_of(kEnhanceAlignments));
   return schema;
 }
 
@@ -132,10 +153,19 @@ void validate(const AlignNetConfig& config) {
 }
 
 EnhanceAlignment enhance_alignment(const EnhanceNetConfig& config) {
-  if (config.alignment == "dtw") return EnhanceAlignment::Dtw;
-  if (config.alignment == "best_match") return EnhanceAlignment::BestMatch;
-  if (config.alignment == "none") return EnhanceAlignment::None;
-  fail("model.alignment", "expected dtw, best_match or none, got '" + config.alignment + "'");
+  return parse_choice(kEnhanceAlignments, config.alignment, "model.alignment");
+}
+
+ConvNorm conv_norm(const ConvStackConfig& convs, const std::string& prefix) {
+  return parse_choice(kConvNorms, convs.norm, prefix + ".norm");
+}
+
+ConvActivation conv_activation(const ConvStackConfig& convs, const std::string& prefix) {
+  return parse_choice(kConvActivations, convs.activation, prefix + ".activation");
+}
+
+FeedForwardActivation feedforward_activation(const TransformerConfig& transformer) {
+  return parse_choice(kFeedForwardActivations, transformer.activation, "model.transformer.activation");
 }
 
 void validate(const EnhanceNetConfig& config) {

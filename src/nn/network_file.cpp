@@ -28,7 +28,7 @@ void read_config(const std::filesystem::path& path, const char* kind, Config& co
                                    (network == metadata.end() ? "" : network->second) + "')");
   const auto text = metadata.find(kConfigKey);
   if (text == metadata.end()) throw Error(path.string(), "the file stores no config");
-  apply_config_text(schema_of(config), text->second, path.string());
+  io::apply_config_text(schema_of(config), text->second, path.string());
 }
 
 template <class Loaded, class Net>

@@ -34,7 +34,7 @@ torch::Tensor BandSelfAttentionImpl::forward(const torch::Tensor& x, const Atten
 }
 
 TransformerLayerImpl::TransformerLayerImpl(int d_model, const TransformerConfig& config)
-    : dropout_(config.dropout), gelu_(config.activation == "gelu") {
+    : dropout_(config.dropout), activation_(feedforward_activation(config)) {
   self_attn = register_module("self_attn", BandSelfAttention(d_model, config.heads, config.dropout));
   linear1 = register_module("linear1", torch::nn::Linear(d_model, config.feedforward));
   linear2 = register_module("linear2", torch::nn::Linear(config.feedforward, d_model));
@@ -49,7 +49,7 @@ torch::Tensor TransformerLayerImpl::forward(const torch::Tensor& x, const Attent
   const bool train = is_training();
   torch::Tensor y = norm1(x + torch::dropout(self_attn(x, band, key_padding), dropout_, train));
   torch::Tensor hidden = linear1(y);
-  hidden = gelu_ ? torch::gelu(hidden) : torch::relu(hidden);
+  hidden = activation_ == FeedForwardActivation::Gelu ? torch::gelu(hidden) : torch::relu(hidden);
   return norm2(y + torch::dropout(linear2(torch::dropout(hidden, dropout_, train)), dropout_, train));
 }
 

@@ -8,7 +8,7 @@
 
 #include "dancepro/align/path.hpp"
 #include "dancepro/audio/music_features.hpp"
-#include "dancepro/data/music_features.hpp"
+#include "dancepro/data/song_features.hpp"
 #include "dancepro/data/network_inputs.hpp"
 #include "dancepro/eval/beat_align.hpp"
 #include "dancepro/io/error.hpp"

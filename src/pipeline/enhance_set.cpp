@@ -10,7 +10,7 @@
 
 namespace dancepro::pipeline {
 
-eval::DanceSet enhance_set(const Enhancer& enhancer, const eval::AmateurManifest& manifest, eval::DanceSet input,
+eval::PositionSet enhance_set(const Enhancer& enhancer, const eval::AmateurManifest& manifest, eval::PositionSet input,
                            const EnhanceOptions& options, int jobs) {
   if (input.amateurs.size() != manifest.dances.size()) throw Error(manifest.file.string(), "the set is not this manifest's");
   for (const eval::AmateurDance& item : manifest.dances)

@@ -46,7 +46,7 @@ std::string feedback_file_name(const std::string& dance) { return dance + ".feed
 
 }  // namespace
 
-std::vector<DanceFeedback> set_feedback(const eval::DanceSet& input, const eval::DanceSet& enhanced, bool path_timing) {
+std::vector<DanceFeedback> set_feedback(const eval::PositionSet& input, const eval::PositionSet& enhanced, bool path_timing) {
   if (!input.has_music_beats) throw Error("feedback needs the songs' beats: load the set with its music beats");
   if (input.amateurs.size() != enhanced.amateurs.size())
     throw Error("feedback: the enhanced set has " + std::to_string(enhanced.amateurs.size()) + " dances, the input " +

@@ -10,6 +10,7 @@ dancepro_test_suite(augment SOURCES
   augment_dance_test.cpp
   dance_inputs_test.cpp
   manifest_test.cpp
+  manifest_reader_test.cpp
   augment_job_test.cpp
   augment_tool_test.cpp
 )

@@ -10,7 +10,7 @@ dancepro_test_suite(data TORCH SOURCES
   batch_test.cpp
   cache_test.cpp
   dance_set_test.cpp
-  music_features_test.cpp
+  song_features_test.cpp
   octahedral_test.cpp
   synthetic_dances.cpp
   training_set_test.cpp

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "dancepro/data/dance_set.hpp"
+#include "dancepro/data/amateur_resynthesis.hpp"
 #include "dancepro/io/error.hpp"
 #include "synthetic_dances.hpp"
 #include "support/float_tolerance.hpp"

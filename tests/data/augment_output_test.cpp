@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "amateur_val_set.hpp"
+#include "dancepro/data/amateur_resynthesis.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/npy.hpp"
 #include "support/float_tolerance.hpp"
@@ -107,6 +108,23 @@ TEST(AugmentOutput, RejectsAManifestOfAnotherSchema) {
   AugmentOutputSource source;
   source.manifest = dir / "manifest.json";
   EXPECT_THROW(read_augment_output(source, audio::exact_preset()), Error);
+}
+
+// eval refused a manifest without items and the training sets read it as an empty set; both
+// take the rules of augment's reader now.
+TEST(AugmentOutput, RejectsAManifestWithoutItems) {
+  const auto dir = test::output_dir("augment_output_empty");
+  std::ofstream(dir / "manifest.json")
+      << R"({"schema": "amateur_val", "version": 1, "weighted_joints": {"limb": [], "spine": []}, "items": []})";
+  AugmentOutputSource source;
+  source.manifest = dir / "manifest.json";
+  try {
+    read_augment_output(source, audio::exact_preset());
+    FAIL() << "read a manifest without items";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), source.manifest.string());
+    EXPECT_EQ(e.message(), "'items' must be a non-empty list");
+  }
 }
 
 }  // namespace

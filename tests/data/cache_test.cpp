@@ -10,6 +10,7 @@
 
 #include "dancepro/data/training_set.hpp"
 #include "dancepro/io/error.hpp"
+#include "dancepro/nn/safetensors.hpp"
 #include "support/float_tolerance.hpp"
 #include "support/test_paths.hpp"
 #include "amateur_val_set.hpp"
@@ -186,6 +187,82 @@ TEST(Cache, RejectsAFileThatIsNotACache) {
   const auto path = test::output_dir("cache_foreign") / "other.safetensors";
   std::ofstream(path) << "not a safetensors file at all";
   EXPECT_THROW(read_cache(path), Error);
+}
+
+std::vector<std::string> tensor_names(const nn::TensorFile& file) {
+  std::vector<std::string> names;
+  for (const auto& [name, tensor] : file.tensors) names.push_back(name);
+  return names;
+}
+
+// The names are the format Python readers see (cache.hpp's layout): each storage writes exactly
+// its own tensors, in this order.
+TEST(Cache, WritesTheTensorsOfItsStorage) {
+  const DanceSet set = synthetic::dance_set({300, 200}, 2, 5);
+  const auto dir = test::output_dir("cache_tensor_names");
+  write_cache(dir / "stored.safetensors", set, options(8, AmateurStorage::Directions));
+  write_cache(dir / "recipes.safetensors", set, options(8, AmateurStorage::Recipes));
+  const std::vector<std::string> professional_and_songs = {
+      "professional.directions", "professional.root_start", "professional.root_steps",
+      "professional.bone_lengths", "song.features", "song.range"};
+  std::vector<std::string> stored = professional_and_songs, recipes = professional_and_songs;
+  stored.insert(stored.end(), {"stored.directions", "stored.root_start", "stored.root_steps", "stored.gt_index"});
+  recipes.insert(recipes.end(), {"recipe.keys", "recipe.shifted_keys", "recipe.weights", "recipe.pull"});
+  EXPECT_EQ(tensor_names(nn::read_tensor_file(dir / "stored.safetensors")), stored);
+  EXPECT_EQ(tensor_names(nn::read_tensor_file(dir / "recipes.safetensors")), recipes);
+}
+
+// Every tensor the writer makes is one the reader needs, and its absence is named.
+TEST(Cache, ACacheMissingATensorNamesIt) {
+  const DanceSet set = synthetic::dance_set({300, 200}, 2, 6);
+  const auto dir = test::output_dir("cache_missing_tensor");
+  for (const AmateurStorage storage : {AmateurStorage::Directions, AmateurStorage::Recipes}) {
+    write_cache(dir / "whole.safetensors", set, options(8, storage));
+    const nn::TensorFile whole = nn::read_tensor_file(dir / "whole.safetensors");
+    for (std::size_t dropped = 0; dropped < whole.tensors.size(); ++dropped) {
+      nn::TensorFile lacking = whole;
+      lacking.tensors.erase(lacking.tensors.begin() + static_cast<std::ptrdiff_t>(dropped));
+      const auto path = dir / "lacking.safetensors";
+      nn::write_tensor_file(path, lacking);
+      const std::string name = whole.tensors[dropped].first;
+      try {
+        read_cache(path);
+        ADD_FAILURE() << "read a cache without '" << name << "'";
+      } catch (const Error& e) {
+        EXPECT_EQ(e.file(), path.string());
+        EXPECT_EQ(e.message(), "training cache lacks tensor '" + name + "'");
+      }
+    }
+  }
+}
+
+TEST(Cache, RefusesATensorOfAnotherShapeOrAnUnexpectedOne) {
+  const DanceSet set = synthetic::dance_set({300}, 1, 7);
+  const auto dir = test::output_dir("cache_odd_tensor");
+  write_cache(dir / "whole.safetensors", set, options(8, AmateurStorage::Directions));
+  const nn::TensorFile whole = nn::read_tensor_file(dir / "whole.safetensors");
+
+  nn::TensorFile reshaped = whole;
+  for (auto& [name, tensor] : reshaped.tensors)
+    if (name == "professional.bone_lengths") tensor = tensor.reshape({-1, 10});
+  nn::write_tensor_file(dir / "reshaped.safetensors", reshaped);
+  try {
+    read_cache(dir / "reshaped.safetensors");
+    ADD_FAILURE() << "read bone lengths of another shape";
+  } catch (const Error& e) {
+    EXPECT_NE(e.message().find("tensor 'professional.bone_lengths' has dtype Float and shape [2, 10], expected Float [1, 20]"),
+              std::string::npos) << e.what();
+  }
+
+  nn::TensorFile extra = whole;
+  extra.tensors.emplace_back("recipe.keys", torch::zeros({2}, torch::kInt32));
+  nn::write_tensor_file(dir / "extra.safetensors", extra);
+  try {
+    read_cache(dir / "extra.safetensors");
+    ADD_FAILURE() << "read a stored-copies cache holding recipe keys";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.message(), "training cache holds an unexpected tensor 'recipe.keys'");
+  }
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "dancepro/augment/dance_inputs.hpp"
+#include "dancepro/data/amateur_resynthesis.hpp"
 
 namespace dancepro::data::synthetic {
 namespace {

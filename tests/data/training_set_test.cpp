@@ -7,7 +7,7 @@
 
 #include "amateur_val_set.hpp"
 #include "support/amateur_val.hpp"
-#include "dancepro/data/music_features.hpp"
+#include "dancepro/data/song_features.hpp"
 #include "dancepro/motion/bvh.hpp"
 #include "dancepro/motion/forward_kinematics.hpp"
 #include "dancepro/motion/motion.hpp"

@@ -9,7 +9,7 @@ dancepro_test_suite(eval SOURCES
   geometric_features_test.cpp
   beat_align_test.cpp
   amateur_manifest_test.cpp
-  dance_set_test.cpp
+  position_set_test.cpp
   set_metrics_test.cpp
   set_report_test.cpp
   eval_tool_test.cpp

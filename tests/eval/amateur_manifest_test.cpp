@@ -18,9 +18,16 @@ std::filesystem::path write_manifest(const std::string& text) {
   return file;
 }
 
+// A complete item (augment/manifest_reader.hpp's rules) and the manifest around items.
 constexpr const char* kItem =
-    R"({"name": "a_1", "bvh": "a_1.bvh", "professional": "a", "professional_bvh": "pro/a.bvh",
-        "gt_index": "a_1.gt_index.npy", "frames": 480, "fps": 60})";
+    R"({"name": "a_1", "k": 1, "bvh": "a_1.bvh", "professional": "a", "professional_bvh": "pro/a.bvh",
+        "gt_index": "a_1.gt_index.npy", "frames": 480, "fps": 60, "keypoints": [0, 479],
+        "keypoint_shifts": [0, 0], "keypoint_weights": [[1], [1]]})";
+
+std::string manifest_of(const std::string& items, const std::string& schema = "amateur_val", int version = 1) {
+  return R"({"schema": ")" + schema + R"(", "version": )" + std::to_string(version) +
+         R"(, "weighted_joints": {"limb": [], "spine": []}, "items": [)" + items + "]}";
+}
 
 TEST(AmateurManifest, ReadsTheSharedAmateurValSet) {
   const AmateurManifest m = read_amateur_manifest(kSharedManifest, "/amateurs");
@@ -39,7 +46,7 @@ TEST(AmateurManifest, ReadsTheSharedAmateurValSet) {
 }
 
 TEST(AmateurManifest, AmateurBvhsDefaultToTheManifestFolder) {
-  const auto file = write_manifest(std::string(R"({"schema": "x", "version": 1, "items": [)") + kItem + "]}");
+  const auto file = write_manifest(manifest_of(kItem));
   const AmateurManifest m = read_amateur_manifest(file);
   EXPECT_EQ(m.dances[0].bvh, file.parent_path() / "a_1.bvh");
   EXPECT_EQ(m.dances[0].professional_bvh, file.parent_path() / "pro/a.bvh");
@@ -47,15 +54,14 @@ TEST(AmateurManifest, AmateurBvhsDefaultToTheManifestFolder) {
 }
 
 TEST(AmateurManifest, ANullSongMeansNoSong) {
-  const auto file = write_manifest(
-      R"({"schema": "amateur_val", "version": 1, "items": [{"name": "a_1", "bvh": "a_1.bvh", "professional": "a",
-          "professional_bvh": "a.bvh", "gt_index": "a_1.gt_index.npy", "frames": 480, "fps": 60, "song_file": null}]})");
+  std::string item = kItem;
+  item.insert(item.rfind('}'), R"(, "song_file": null)");
+  const auto file = write_manifest(manifest_of(item));
   EXPECT_TRUE(read_amateur_manifest(file).dances[0].song_file.empty());
 }
 
 TEST(AmateurManifest, RejectsAMissingField) {
-  const auto file = write_manifest(
-      R"({"schema": "x", "version": 1, "items": [{"name": "a_1", "bvh": "a_1.bvh", "frames": 480, "fps": 60}]})");
+  const auto file = write_manifest(manifest_of(R"({"name": "a_1", "bvh": "a_1.bvh", "frames": 480, "fps": 60})"));
   try {
     read_amateur_manifest(file);
     FAIL() << "accepted an item without professional";
@@ -66,15 +72,38 @@ TEST(AmateurManifest, RejectsAMissingField) {
 }
 
 TEST(AmateurManifest, RejectsAnUnsupportedVersion) {
-  const auto file = write_manifest(std::string(R"({"schema": "x", "version": 2, "items": [)") + kItem + "]}");
+  const auto file = write_manifest(manifest_of(kItem, "amateur_val", 2));
   EXPECT_THROW(read_amateur_manifest(file), Error);
 }
 
+// The training sets (data/augment_output) refused a manifest of another schema that eval read;
+// both take the rules of augment's reader now.
+TEST(AmateurManifest, RejectsAManifestOfAnotherSchema) {
+  const auto file = write_manifest(manifest_of(kItem, "x"));
+  try {
+    read_amateur_manifest(file);
+    FAIL() << "accepted schema 'x'";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), file.string());
+    EXPECT_NE(e.message().find("schema 'x'"), std::string::npos) << e.what();
+  }
+}
+
+// ... and one whose copies lack their recipes, which the training sets need.
+TEST(AmateurManifest, RejectsAnItemWithoutItsKeyPoints) {
+  std::string item = kItem;
+  item.erase(item.find(R"(, "keypoints")"), item.find(R"(, "keypoint_shifts")") - item.find(R"(, "keypoints")"));
+  try {
+    read_amateur_manifest(write_manifest(manifest_of(item)));
+    FAIL() << "accepted an item without keypoints";
+  } catch (const Error& e) {
+    EXPECT_NE(e.message().find("items[0] (a_1): missing 'keypoints'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(AmateurManifest, RejectsDuplicateNamesAndNoItems) {
-  EXPECT_THROW(read_amateur_manifest(write_manifest(std::string(R"({"schema": "x", "version": 1, "items": [)") +
-                                                    kItem + "," + kItem + "]}")),
-               Error);
-  EXPECT_THROW(read_amateur_manifest(write_manifest(R"({"schema": "x", "version": 1, "items": []})")), Error);
+  EXPECT_THROW(read_amateur_manifest(write_manifest(manifest_of(std::string(kItem) + "," + kItem))), Error);
+  EXPECT_THROW(read_amateur_manifest(write_manifest(manifest_of(""))), Error);
 }
 
 TEST(AmateurManifest, RejectsMalformedJsonAndAMissingFile) {

@@ -31,15 +31,15 @@ constexpr double kFidRelative = 5e-6;
 const nlohmann::json& reference() { return test::amateur_val_reference(); }
 
 // The 80 dances, read once for all tests.
-const DanceSet& amateur_val() {
-  static const DanceSet set = load_dance_set(
+const PositionSet& amateur_val() {
+  static const PositionSet set = load_position_set(
       read_amateur_manifest(test::amateur_val_folder() / "manifest.json", test::amateur_val_bvh_dir()));
   return set;
 }
 
 // The dances of copy k (names ending in _k) against the same 20 professionals.
-DanceSet copy_k(int k) {
-  DanceSet set = amateur_val();
+PositionSet copy_k(int k) {
+  PositionSet set = amateur_val();
   std::erase_if(set.amateurs, [k](const AmateurDanceData& d) { return !d.positions.name.ends_with("_" + std::to_string(k)); });
   return set;
 }
@@ -156,9 +156,9 @@ TEST(UntouchedInput, ProfessionalsAlignBetterWithTheBeatsThanTheirAmateurCopies)
   // (DESIGN §5.3), so their speed minima drift off the music's beats. The professional value is
   // the AIST++ ground-truth scale of the literature (Bailando reports 0.24 on SMPL joints).
   const AmateurManifest manifest = read_amateur_manifest(test::amateur_val_folder() / "manifest.json", test::amateur_val_bvh_dir());
-  DanceSetOptions set_options;
+  PositionSetOptions set_options;
   set_options.music_beats = true;
-  const DanceSet set = load_dance_set(manifest, set_options);
+  const PositionSet set = load_position_set(manifest, set_options);
   for (const auto variant : {BeatAlignVariant::Bailando, BeatAlignVariant::Aist}) {
     EvalOptions options = without_fid_g();
     options.beat_align = variant;
@@ -171,13 +171,13 @@ TEST(UntouchedInput, ProfessionalsAlignBetterWithTheBeatsThanTheirAmateurCopies)
       EXPECT_LE(d.beat_align, 1.0);
     }
   }
-  DanceSet without_beats = set;
+  PositionSet without_beats = set;
   without_beats.has_music_beats = false;
   EXPECT_TRUE(std::isnan(evaluate_set(without_beats, without_fid_g()).beat_align));
 }
 
 TEST(UntouchedInput, LeavesFidUndefinedWithFewerThanTwoDancesOnASide) {
-  DanceSet set = amateur_val();
+  PositionSet set = amateur_val();
   set.amateurs.resize(1);
   const SetMetrics metrics = evaluate_set(set, without_fid_g());
   EXPECT_TRUE(std::isnan(metrics.fid_k));
@@ -187,7 +187,7 @@ TEST(UntouchedInput, LeavesFidUndefinedWithFewerThanTwoDancesOnASide) {
 }
 
 TEST(UntouchedInput, RejectsASetWithoutAmateurDances) {
-  DanceSet set = amateur_val();
+  PositionSet set = amateur_val();
   set.amateurs.clear();
   EXPECT_THROW(evaluate_set(set, without_fid_g()), Error);
 }

@@ -103,5 +103,37 @@ TEST(Config, DumpIsReadableBackAsTheSameValues) {
   EXPECT_EQ(f.sizes, e.sizes);
 }
 
+// The text a model file or a manifest stores (dump_config without comments) restores every
+// field.
+TEST(ConfigText, RestoresEveryField) {
+  Example changed;
+  changed.alpha = 0.25;
+  changed.quirks = "authors";
+  changed.sizes = {64, 32, 16};
+  changed.verbose = true;
+  const std::string text = dump_config(changed.schema(), false);
+  Example restored;
+  apply_config_text(restored.schema(), text, "stored");
+  EXPECT_EQ(dump_config(restored.schema(), false), text);
+  EXPECT_EQ(restored.quirks, "authors");
+}
+
+TEST(ConfigText, AnUnknownKeyIsAnErrorNamingTheOriginAndTheKey) {
+  Example e;
+  try {
+    apply_config_text(e.schema(), "net:\n  colour: 3\n", "M.safetensors");
+    FAIL() << "accepted an unknown key";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.file(), "M.safetensors");
+    EXPECT_NE(error.message().find("net.colour"), std::string::npos) << error.what();
+  }
+}
+
+TEST(ConfigText, TextThatIsNotAMapIsAnError) {
+  Example e;
+  EXPECT_THROW(apply_config_text(e.schema(), "- 1\n- 2\n", "stored"), Error);
+  EXPECT_THROW(apply_config_text(e.schema(), "a: [1,\n", "stored"), Error);
+}
+
 }  // namespace
 }  // namespace dancepro::io

@@ -3,7 +3,7 @@
 dancepro_test_suite(nn TORCH SOURCES
   network_config_test.cpp
   ablation_variants_test.cpp
-  attention_band_test.cpp
+  band_mask_test.cpp
   band_attention_test.cpp
   weight_init_test.cpp
   transformer_test.cpp

@@ -4,7 +4,6 @@
 #include <torch/torch.h>
 
 #include "dancepro/io/error.hpp"
-#include "dancepro/nn/network_config.hpp"
 #include "support/test_paths.hpp"
 
 namespace dancepro::nn {
@@ -67,24 +66,6 @@ TEST(ModelFile, NamesMissingAndUnexpectedTensors) {
     EXPECT_NE(e.message().find("missing tensor 'linear.weight'"), std::string::npos) << e.message();
     EXPECT_NE(e.message().find("unexpected tensor '0.weight'"), std::string::npos) << e.message();
   }
-}
-
-TEST(ModelFile, ConfigTextRestoresEveryField) {
-  AlignNetConfig changed;
-  changed.motion_enc.widths = {64, 32};
-  changed.motion_enc.strides = {1, 1};
-  changed.motion_enc.norm = "instance";
-  changed.attention.band_symmetric = true;
-  changed.transformer.dropout = 0.25;
-  const std::string text = io::dump_config(align_net_schema(changed), false);
-  AlignNetConfig restored;
-  apply_config_text(align_net_schema(restored), text, "stored");
-  EXPECT_EQ(io::dump_config(align_net_schema(restored), false), text);
-}
-
-TEST(ModelFile, ConfigTextRejectsAnUnknownKey) {
-  AlignNetConfig config;
-  EXPECT_THROW(apply_config_text(align_net_schema(config), "model:\n  colour: 3\n", "stored"), Error);
 }
 
 }  // namespace

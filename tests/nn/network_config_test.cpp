@@ -59,6 +59,50 @@ TEST(NetworkConfig, DefaultsAreValid) {
   EXPECT_EQ(error_of(EnhanceNetConfig{}), "");
 }
 
+// The YAML spellings become enums once, at the config: the networks never compare strings.
+TEST(NetworkConfig, StringOptionsParseToTheirEnums) {
+  ConvStackConfig convs;
+  convs.norm = "instance";
+  convs.activation = "relu";
+  EXPECT_EQ(conv_norm(convs), ConvNorm::Instance);
+  EXPECT_EQ(conv_activation(convs), ConvActivation::Relu);
+  convs.norm = "batch";
+  convs.activation = "leaky_relu";
+  EXPECT_EQ(conv_norm(convs), ConvNorm::Batch);
+  EXPECT_EQ(conv_activation(convs), ConvActivation::LeakyRelu);
+  TransformerConfig transformer;
+  transformer.activation = "gelu";
+  EXPECT_EQ(feedforward_activation(transformer), FeedForwardActivation::Gelu);
+  EnhanceNetConfig enhance;
+  enhance.alignment = "best_match";
+  EXPECT_EQ(enhance_alignment(enhance), EnhanceAlignment::BestMatch);
+}
+
+// A config built in code (not through the schema's choices) with an unknown spelling is refused
+// by validate, naming the field, instead of building a network without a norm.
+TEST(NetworkConfig, RejectsAnUnknownNormOrActivation) {
+  AlignNetConfig config;
+  config.music_enc.norm = "group";
+  EXPECT_EQ(error_of(config), "model.music_enc.norm: expected none, batch or instance, got 'group'");
+  config = AlignNetConfig{};
+  config.motion_enc.activation = "gelu";
+  EXPECT_EQ(error_of(config), "model.motion_enc.activation: expected relu or leaky_relu, got 'gelu'");
+  EnhanceNetConfig enhance;
+  enhance.transformer.activation = "tanh";
+  EXPECT_EQ(error_of(enhance), "model.transformer.activation: expected relu or gelu, got 'tanh'");
+}
+
+// The schema's allowed values are the enums' spellings, so a YAML file is refused with them.
+TEST(NetworkConfig, TheSchemaOffersTheEnumsSpellings) {
+  AlignNetConfig config;
+  const io::ConfigSchema schema = align_net_schema(config);
+  const auto field = std::find_if(schema.begin(), schema.end(), [](const auto& f) { return f.path == "model.motion_enc.norm"; });
+  ASSERT_NE(field, schema.end());
+  EXPECT_EQ(field->choices, (std::vector<std::string>{"none", "batch", "instance"}));
+  const std::vector<std::string> overrides{"model.motion_enc.norm=group"};
+  EXPECT_THROW(io::load_config(align_net_schema(config), {}, overrides), Error);
+}
+
 TEST(NetworkConfig, RejectsStridesThatDoNotMatchTheWidths) {
   AlignNetConfig config;
   config.motion_enc.strides = {1, 1};

@@ -19,7 +19,7 @@ namespace {
 
 struct ProfessionalSet {
   eval::AmateurManifest manifest;
-  eval::DanceSet input, enhanced;
+  eval::PositionSet input, enhanced;
 };
 
 // The first two amateur copies (one song), and the same set with each copy replaced by its
@@ -29,9 +29,9 @@ const ProfessionalSet& professional_set() {
     ProfessionalSet s;
     const auto dir = test::output_dir("feedback_set");
     s.manifest = eval::read_amateur_manifest(testing::small_amateur_manifest(dir, 2), test::amateur_val_bvh_dir());
-    eval::DanceSetOptions options;
+    eval::PositionSetOptions options;
     options.music_beats = true;
-    s.input = eval::load_dance_set(s.manifest, options);
+    s.input = eval::load_position_set(s.manifest, options);
     s.enhanced = s.input;
     for (eval::AmateurDanceData& dance : s.enhanced.amateurs) {
       dance.positions = s.input.professionals[dance.professional];

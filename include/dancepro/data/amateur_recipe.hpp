@@ -1,4 +1,4 @@
-// How an amateur copy was made, and making it again from that record in bone-direction space.
+// How an amateur copy was made: the record that makes it again (amateur_resynthesis.hpp).
 //
 // Key-pose augmentation (DESIGN §5.3) is decided by a few numbers per copy: the key frames, the
 // spatial weight of each blended bone at each key (step 4), and where the temporal disturbance
@@ -7,7 +7,7 @@
 // cache stores these recipes instead of the 3.35 M amateur frames of the train split, which do
 // not fit the 64 MiB a GPU call can carry (DESIGN §3.2), and re-makes the copies on the spot.
 //
-// resynthesise_amateur works on directions, so it reproduces the blend exactly (for a bone with
+// resynthesise_amateur (amateur_resynthesis.hpp) works on directions, so it reproduces the blend exactly (for a bone with
 // weight S and pull u, step 5 gives the new global direction normalize(S·d + (1 − S)·u)) and
 // replaces the IK by that exact answer. On the authors' 80 val copies (shared amateur_val, their
 // generator, recipes from its manifest) the re-made copies lie 0.045 skeleton units PE from the
@@ -19,9 +19,6 @@
 #include <vector>
 
 namespace dancepro::data {
-
-struct ProfessionalDance;
-struct AmateurCopy;
 
 inline constexpr int kRecipeBones = 20;
 
@@ -49,13 +46,5 @@ std::vector<double> warp_of(const AmateurRecipe& recipe, int frames);
 // frame j (the dancepro augmentation's exact inverse, without the authors' floor of the last
 // value).
 std::vector<double> gt_index_of(const AmateurRecipe& recipe, int frames);
-
-// The copy made from `professional` by `recipe` (validated first): for amateur frame t with
-// τ(t) = s, a = ⌊s⌋, b = ⌈s⌉, each bone direction is the slerp, at s − a, of the blended
-// professional directions of frames a and b (the direction-space counterpart of dancepro's
-// quaternion slerp), and the root is the lerp of the professional roots. Fills `directions`,
-// `root_positions` and `gt_index` of `copy`; its other fields are left as they are.
-void resynthesise_amateur(const ProfessionalDance& professional, const AmateurRecipe& recipe,
-                          AmateurCopy& copy);
 
 }  // namespace dancepro::data

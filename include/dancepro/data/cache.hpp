@@ -9,7 +9,7 @@
 //                            features only use its differences              5.0 MB
 //   bone lengths             float32, 20 per dance
 //   song features            uint8, affine per song (`low` + q·(`high` − `low`)/255), the
-//                            song-level matrices of music_features.hpp      8.8 MB (exact preset)
+//                            song-level matrices of song_features.hpp       8.8 MB (exact preset)
 //   amateur copies           either stored (directions, root and gt_index as above, gt_index
 //                            float64) or as their recipes (amateur_recipe.hpp: keys int32,
 //                            shifted keys float64, weights float32, pulls float32), ≈ 1.4 MB for

@@ -41,7 +41,7 @@ struct ProfessionalDance {
 };
 
 // The music of one song at the motion frame rate: frames × 80, the song-level matrix from
-// which each dance's MusicEnc input is cut (music_features.hpp).
+// which each dance's MusicEnc input is cut (song_features.hpp).
 struct SongFeatures {
   std::string song;
   int frames = 0;
@@ -57,14 +57,14 @@ struct AmateurCopy {
   // performs music (= professional) frame j; one value per professional frame.
   std::vector<double> gt_index;
   // How the copy was made, when known. A copy with a recipe but no directions is made on the
-  // spot by resynthesise_amateur (amateur_recipe.hpp).
+  // spot by resynthesise_amateur (amateur_resynthesis.hpp).
   std::optional<AmateurRecipe> recipe;
   std::vector<float> directions;      // frames × 60 (empty until made)
   std::vector<float> root_positions;  // frames × 3 (empty until made)
 };
 
 struct DanceSet {
-  // The preset the song features were computed with (music_features.hpp).
+  // The preset the song features were computed with (song_features.hpp).
   audio::FeaturePreset music_preset = audio::exact_preset();
   std::vector<ProfessionalDance> professionals;
   std::vector<SongFeatures> songs;

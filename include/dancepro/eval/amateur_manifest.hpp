@@ -1,6 +1,6 @@
 // A set of amateur dances, each with its professional source and its ground-truth alignment, as
 // a manifest in the schema of ../shared/data/amateur_val/manifest.json describes them (the
-// augmentation's output follows the same schema). Only the fields evaluation needs are read.
+// augmentation's output follows the same schema). Only the fields evaluation needs are kept.
 #pragma once
 
 #include <cstdint>
@@ -28,12 +28,11 @@ struct AmateurManifest {
   std::vector<AmateurDance> dances;
 };
 
-// Reads `file` (JSON: `schema`, `version` 1, `items[]` with name, bvh, professional,
-// professional_bvh, gt_index, frames, fps, optional song_file or null). Item paths are relative to the
+// Reads `file` with augment::read_manifest (augment/manifest_reader.hpp: the one reader of the
+// format, whose rules the training sets follow too) and resolves the item paths: relative to the
 // manifest's folder, except `bvh`, which is relative to `amateur_dir` when one is given (the
 // shared set keeps its BVHs in an archive, unpacked elsewhere). Paths are resolved, not opened.
-// Throws dancepro::Error("FILE: …") on malformed JSON, a missing or mistyped field, an
-// unsupported version, duplicate names or no items.
+// Throws dancepro::Error("FILE: …") for a manifest that breaks the reader's rules.
 AmateurManifest read_amateur_manifest(const std::filesystem::path& file,
                                       const std::filesystem::path& amateur_dir = {});
 

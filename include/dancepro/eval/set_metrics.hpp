@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "dancepro/eval/beat_align.hpp"
-#include "dancepro/eval/dance_set.hpp"
+#include "dancepro/eval/position_set.hpp"
 #include "dancepro/eval/frechet_distance.hpp"
 #include "dancepro/eval/kinetic_features.hpp"
 #include "dancepro/eval/smpl_joint_map.hpp"
@@ -65,7 +65,7 @@ struct SetMetrics {
   // music beats): the professional value is what timing-faithful dancing scores on these songs.
   double beat_align = std::numeric_limits<double>::quiet_NaN();
   double professional_beat_align = std::numeric_limits<double>::quiet_NaN();
-  // The amateur dances vs DanceSet::professionals; NaN with fewer than 2 dances on either side.
+  // The amateur dances vs PositionSet::professionals; NaN with fewer than 2 dances on either side.
   double fid_k = std::numeric_limits<double>::quiet_NaN();
   double fid_g = std::numeric_limits<double>::quiet_NaN();  // NaN unless options.geometric
   // Feature dimensions that make the FID meaningless (frechet_distance.hpp,
@@ -73,12 +73,12 @@ struct SetMetrics {
   std::vector<int> fid_k_unscalable;
   std::vector<int> fid_g_unscalable;
   std::size_t reference_count = 0;  // professional dances
-  std::string joint_map;            // DanceSet::joint_map
+  std::string joint_map;            // PositionSet::joint_map
   double smpl_metres_per_unit = std::numeric_limits<double>::quiet_NaN();  // FID_g's scale (1st dance)
 };
 
 // The metrics of every amateur of `set` (FID: against all of set.professionals; NaN with fewer
 // than 2 amateurs or 2 professionals, which a covariance needs).
-SetMetrics evaluate_set(const DanceSet& set, const EvalOptions& options = {});
+SetMetrics evaluate_set(const PositionSet& set, const EvalOptions& options = {});
 
 }  // namespace dancepro::eval

@@ -43,4 +43,9 @@ void load_config(const ConfigSchema& schema, const std::filesystem::path& file,
 // config that `--dump-config` prints, without it is what a run stores.
 std::string dump_config(const ConfigSchema& schema, bool with_comments = true);
 
+// Applies a config stored as YAML text (dump_config's output) to `schema`'s targets, with the
+// same checks as load_config; `origin` names it in errors.
+void apply_config_text(const ConfigSchema& schema, const std::string& yaml,
+                       const std::string& origin);
+
 }  // namespace dancepro::io

@@ -15,7 +15,7 @@
 
 #include <torch/types.h>
 
-#include "dancepro/nn/attention_band.hpp"
+#include "dancepro/nn/band_mask.hpp"
 
 namespace dancepro::nn {
 

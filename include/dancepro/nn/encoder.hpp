@@ -3,7 +3,7 @@
 //
 // Conv block: ReflectionPad1d((k−1)/2, k/2) → Conv1d(k, stride, bias) → norm → activation (no
 // dropout), kaiming-initialised. A stride-s block maps L frames to ⌈L/s⌉. The Transformer runs at
-// the latent frame rate with the band pooled to it (attention_band.hpp) and the key padding mask
+// the latent frame rate with the band pooled to it (band_mask.hpp) and the key padding mask
 // subsampled as the authors do (m_l = m_{l−1}[::s_l], so latent frame I is padding iff input
 // frame F·I is).
 #pragma once
@@ -16,7 +16,7 @@
 #include <torch/nn/modules/linear.h>
 #include <torch/nn/pimpl.h>
 
-#include "dancepro/nn/attention_band.hpp"
+#include "dancepro/nn/band_mask.hpp"
 #include "dancepro/nn/network_config.hpp"
 #include "dancepro/nn/transformer.hpp"
 
@@ -41,7 +41,7 @@ class ConvBlockImpl : public torch::nn::Module {
 
  private:
   int pad_left_, pad_right_;
-  bool leaky_;
+  ConvActivation activation_;
   double slope_;
 };
 TORCH_MODULE(ConvBlock);
@@ -89,7 +89,7 @@ class EncoderImpl : public torch::nn::Module {
   int reach_ = 0;
   AttentionBand band_;
   int in_channels_, width_;
-  bool leaky_;
+  ConvActivation activation_;
   double slope_;
   PaddedOutput padded_output_;
 };

@@ -33,9 +33,4 @@ std::map<std::string, std::string> load_module(torch::nn::Module& module,
 // The metadata alone (the whole file is read and validated).
 std::map<std::string, std::string> read_model_metadata(const std::filesystem::path& path);
 
-// Applies a config stored as YAML text (dump_config's output) to `schema`'s targets, with the
-// same checks as io::load_config; `origin` names it in errors.
-void apply_config_text(const io::ConfigSchema& schema, const std::string& yaml,
-                       const std::string& origin);
-
 }  // namespace dancepro::nn

@@ -4,12 +4,35 @@
 // the networks of the paper with exactly their parameter counts.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
 #include "dancepro/io/config.hpp"
 
 namespace dancepro::nn {
+
+// The string options of the configs keep their YAML spellings (what a config file and a model
+// file's stored config say); the networks take them as these enums, parsed once by the functions
+// below, which validate() calls. Each table is the one list of a choice's spellings: the schema's
+// allowed values and the parser both come from it.
+template <class Enum>
+struct ConfigChoice {
+  const char* name;  // the YAML spelling
+  Enum value;
+};
+
+enum class ConvNorm { None, Batch, Instance };
+inline constexpr std::array<ConfigChoice<ConvNorm>, 3> kConvNorms = {
+    {{"none", ConvNorm::None}, {"batch", ConvNorm::Batch}, {"instance", ConvNorm::Instance}}};
+
+enum class ConvActivation { Relu, LeakyRelu };
+inline constexpr std::array<ConfigChoice<ConvActivation>, 2> kConvActivations = {
+    {{"relu", ConvActivation::Relu}, {"leaky_relu", ConvActivation::LeakyRelu}}};
+
+enum class FeedForwardActivation { Relu, Gelu };
+inline constexpr std::array<ConfigChoice<FeedForwardActivation>, 2> kFeedForwardActivations = {
+    {{"relu", FeedForwardActivation::Relu}, {"gelu", FeedForwardActivation::Gelu}}};
 
 // A stack of conv blocks (DESIGN §5.4 "Common conv block"): ReflectionPad1d((k−1)/2, k/2) →
 // Conv1d(kernel k, stride, bias) → norm → activation, one block per entry of `widths`.
@@ -18,8 +41,8 @@ struct ConvStackConfig {
   std::vector<int> widths;         // output channels of each block; the last is the model width d
   std::vector<int> strides;        // one per block; a stride-s block maps L frames to ⌈L/s⌉
   int kernel = 32;
-  std::string norm = "none";              // none | batch | instance (affine); the authors: none
-  std::string activation = "leaky_relu";  // relu | leaky_relu
+  std::string norm = "none";              // none | batch | instance (affine); the authors: none (ConvNorm)
+  std::string activation = "leaky_relu";  // relu | leaky_relu (ConvActivation)
   double leaky_slope = 0.2;               // negative slope of leaky_relu
 };
 
@@ -37,7 +60,7 @@ struct TransformerConfig {
   int heads = 4;
   int feedforward = 128;            // hidden width of the feed-forward block
   double dropout = 0.5;             // on attention probabilities, the sublayer outputs and the FF
-  std::string activation = "relu";  // relu | gelu, inside the feed-forward block
+  std::string activation = "relu";  // relu | gelu, inside the feed-forward block (FeedForwardActivation)
 };
 
 // The alignment network (DESIGN §5.4 "Alignment network"): MotionEnc on the 126 motion
@@ -85,9 +108,16 @@ struct EnhanceNetConfig {
   bool use_transformer = true;
   std::string alignment = "dtw";  // dtw | best_match | none (EnhanceAlignment)
 };
+inline constexpr std::array<ConfigChoice<EnhanceAlignment>, 3> kEnhanceAlignments = {
+    {{"dtw", EnhanceAlignment::Dtw}, {"best_match", EnhanceAlignment::BestMatch}, {"none", EnhanceAlignment::None}}};
 
-// config.alignment as the enum (validate() has checked the name).
+// The string options as their enums. Each throws dancepro::Error naming the field and the
+// allowed spellings ("model.alignment: expected dtw, best_match or none, got 'x'") for another
+// value; `prefix` is the stack's path ("model.motion_enc").
 EnhanceAlignment enhance_alignment(const EnhanceNetConfig& config);
+ConvNorm conv_norm(const ConvStackConfig& convs, const std::string& prefix = "convs");
+ConvActivation conv_activation(const ConvStackConfig& convs, const std::string& prefix = "convs");
+FeedForwardActivation feedforward_activation(const TransformerConfig& transformer);
 
 // Schemas whose targets are the members of `config` (which must outlive the schema); the
 // members' current values are the defaults that dump_config prints.

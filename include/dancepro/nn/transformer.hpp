@@ -18,7 +18,7 @@
 #include <torch/nn/modules/normalization.h>
 #include <torch/nn/pimpl.h>
 
-#include "dancepro/nn/attention_band.hpp"
+#include "dancepro/nn/band_mask.hpp"
 #include "dancepro/nn/network_config.hpp"
 
 namespace dancepro::nn {
@@ -54,7 +54,7 @@ class TransformerLayerImpl : public torch::nn::Module {
 
  private:
   double dropout_;
-  bool gelu_;
+  FeedForwardActivation activation_;
 };
 TORCH_MODULE(TransformerLayer);
 

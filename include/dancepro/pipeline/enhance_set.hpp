@@ -4,14 +4,14 @@
 #pragma once
 
 #include "dancepro/eval/amateur_manifest.hpp"
-#include "dancepro/eval/dance_set.hpp"
+#include "dancepro/eval/position_set.hpp"
 #include "dancepro/pipeline/enhance.hpp"
 
 namespace dancepro::pipeline {
 
-// `input`: load_dance_set(manifest) (the amateurs in manifest order). Runs `jobs` dances at a
+// `input`: load_position_set(manifest) (the amateurs in manifest order). Runs `jobs` dances at a
 // time. Throws dancepro::Error for an item without a song_file, or the first dance that fails.
-eval::DanceSet enhance_set(const Enhancer& enhancer, const eval::AmateurManifest& manifest, eval::DanceSet input,
+eval::PositionSet enhance_set(const Enhancer& enhancer, const eval::AmateurManifest& manifest, eval::PositionSet input,
                            const EnhanceOptions& options, int jobs);
 
 }  // namespace dancepro::pipeline

@@ -4,7 +4,7 @@
 //
 // Each dance's feedback is computed as enhance computes it, from what the set holds: the input's
 // and the output's FK positions, the output's alignment (per output frame, the input frame it
-// shows: matched_from_alignment), and the song's beats (eval::DanceSet::music_beats).
+// shows: matched_from_alignment), and the song's beats (eval::PositionSet::music_beats).
 #pragma once
 
 #include <filesystem>
@@ -12,16 +12,16 @@
 #include <vector>
 
 #include "dancepro/eval/amateur_manifest.hpp"
-#include "dancepro/eval/dance_set.hpp"
+#include "dancepro/eval/position_set.hpp"
 #include "dancepro/pipeline/feedback.hpp"
 
 namespace dancepro::pipeline {
 
-// `input`: the untouched set (load_dance_set with music beats); `enhanced`: the same dances as
+// `input`: the untouched set (load_position_set with music beats); `enhanced`: the same dances as
 // enhance made them (with_predictions or enhance_set). `path_timing`: false where the alignment is
 // the identity (--mode spatial). Throws dancepro::Error for a set without music beats or sets that
 // do not match.
-std::vector<DanceFeedback> set_feedback(const eval::DanceSet& input, const eval::DanceSet& enhanced,
+std::vector<DanceFeedback> set_feedback(const eval::PositionSet& input, const eval::PositionSet& enhanced,
                                         bool path_timing = true);
 
 // The summary file's JSON: the beats of every dance pooled, per limb the extents of every

@@ -1,4 +1,4 @@
-#include "dancepro/eval/dance_set.hpp"
+#include "dancepro/eval/position_set.hpp"
 
 #include <cmath>
 #include <map>
@@ -50,7 +50,7 @@ DancePositions dance_positions(const std::string& name, const std::filesystem::p
   return dance;
 }
 
-DanceSet with_predictions(DanceSet set, const std::filesystem::path& pred_dir) {
+PositionSet with_predictions(PositionSet set, const std::filesystem::path& pred_dir) {
   for (AmateurDanceData& amateur : set.amateurs) {
     const std::string& name = amateur.positions.name;
     const std::filesystem::path bvh = pred_dir / (name + ".bvh");
@@ -96,10 +96,10 @@ std::vector<int> song_beat_frames(const std::filesystem::path& song, double fps)
   return frames;
 }
 
-DanceSet load_dance_set(const AmateurManifest& manifest, const DanceSetOptions& options) {
+PositionSet load_position_set(const AmateurManifest& manifest, const PositionSetOptions& options) {
   if (manifest.dances.empty()) throw Error(manifest.file.string(), "no dances");
   const std::string& joint_map = options.joint_map;
-  DanceSet set;
+  PositionSet set;
   set.has_music_beats = options.music_beats;
   std::map<std::filesystem::path, std::vector<int>> song_beats;
   std::optional<motion::JointMap> map;

@@ -1,4 +1,4 @@
-#include "dancepro/data/music_features.hpp"
+#include "dancepro/data/song_features.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "dancepro/nn/attention_band.hpp"
+#include "dancepro/nn/band_mask.hpp"
 
 #include <cmath>
 

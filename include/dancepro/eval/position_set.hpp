@@ -40,18 +40,18 @@ struct AmateurDanceData {
   // alignment shows (enhance --alignment-out), compared with gt_index for TimeError. Empty for
   // the untouched input, whose alignment is the identity.
   std::vector<double> alignment;
-  std::size_t professional = 0;  // index into DanceSet::professionals
+  std::size_t professional = 0;  // index into PositionSet::professionals
   std::vector<int> music_beats;  // beat frames of its song (empty unless loaded)
 };
 
-struct DanceSet {
+struct PositionSet {
   std::string joint_map;                    // name of the joint map that found the canonical joints
   std::vector<AmateurDanceData> amateurs;   // in manifest order
   std::vector<DancePositions> professionals;  // distinct, in order of first mention
   bool has_music_beats = false;             // AmateurDanceData::music_beats were loaded
 };
 
-struct DanceSetOptions {
+struct PositionSetOptions {
   // A joint-map preset name ("aistpp", "cmu", …) or a YAML path (motion/joint_map.hpp); empty:
   // the first preset that fits the first dance.
   std::string joint_map;
@@ -64,12 +64,12 @@ struct DanceSetOptions {
 // Throws dancepro::Error naming the file on unreadable files, frame counts that disagree with the
 // manifest, a skeleton the map does not fit, an amateur whose joints differ from its
 // professional's, or a missing song_file when music beats are asked for.
-DanceSet load_dance_set(const AmateurManifest& manifest, const DanceSetOptions& options = {});
+PositionSet load_position_set(const AmateurManifest& manifest, const PositionSetOptions& options = {});
 
 // The set with each amateur dance replaced by what `enhance` made of it: <pred_dir>/<name>.bvh
 // (the same skeleton and frame count) and its alignment <pred_dir>/<name>.alignment.npy. Throws
 // dancepro::Error naming the file for a missing or mismatched output.
-DanceSet with_predictions(DanceSet set, const std::filesystem::path& pred_dir);
+PositionSet with_predictions(PositionSet set, const std::filesystem::path& pred_dir);
 
 // DancePositions of a BVH already in memory (what `eval --model` evaluates without files).
 DancePositions dance_positions(const std::string& name, const std::filesystem::path& source, const motion::BvhFile& bvh,

@@ -1,4 +1,4 @@
-#include "dancepro/data/music_features.hpp"
+#include "dancepro/data/song_features.hpp"
 
 #include <gtest/gtest.h>
 
@@ -26,7 +26,7 @@ float max_difference(const std::vector<float>& a, const audio::Spectrogram& b, E
 // for value. Exact on any CPU: both take the same STFT frames of the whole song (the same
 // samples, pairs and FFT plans in one process), the same dB per value, the clip's floor
 // (max − top_db, which dominates the song's) and the same normalisation.
-TEST(MusicFeatures, ExactPresetDanceInputEqualsTheAudioModules) {
+TEST(SongFeatures, ExactPresetDanceInputEqualsTheAudioModules) {
   const audio::FeaturePreset preset = audio::exact_preset();
   const SongFeatures whole = song_features("mBR0", song(), preset);
   EXPECT_EQ(whole.values.size(), static_cast<std::size_t>(whole.frames) * kMelBands);
@@ -39,7 +39,7 @@ TEST(MusicFeatures, ExactPresetDanceInputEqualsTheAudioModules) {
 }
 
 // A dance longer than its song continues in silence, as music_features_for_dance does.
-TEST(MusicFeatures, PastTheSongsEndIsSilence) {
+TEST(SongFeatures, PastTheSongsEndIsSilence) {
   const audio::FeaturePreset preset = audio::exact_preset();
   const SongFeatures whole = song_features("mBR0", song(), preset);
   const int frames = whole.frames + 200;
@@ -51,7 +51,7 @@ TEST(MusicFeatures, PastTheSongsEndIsSilence) {
 // The official preset cuts the signal itself: only the last column of the cut (and the copies
 // the tail repetition makes of it) may differ; with the clip normalisation off, every other
 // column is identical.
-TEST(MusicFeatures, OfficialPresetDiffersOnlyInTheCutsLastColumn) {
+TEST(SongFeatures, OfficialPresetDiffersOnlyInTheCutsLastColumn) {
   audio::FeaturePreset preset = audio::official_preset();
   preset.clip.normalize = false;
   const SongFeatures whole = song_features("mBR0", song(), preset);
@@ -70,7 +70,7 @@ TEST(MusicFeatures, OfficialPresetDiffersOnlyInTheCutsLastColumn) {
   EXPECT_LT(last_pair, 0.01f);
 }
 
-TEST(MusicFeatures, RejectsAPresetWithAnotherBandCount) {
+TEST(SongFeatures, RejectsAPresetWithAnotherBandCount) {
   audio::FeaturePreset preset = audio::exact_preset();
   preset.mel.n_mels = 64;
   EXPECT_THROW(song_features("mBR0", song(), preset), Error);

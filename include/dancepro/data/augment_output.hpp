@@ -31,7 +31,8 @@ struct AugmentOutputSource {
   int threads = 0;  // 0: all cores
 };
 
-// Throws dancepro::Error naming the file for a manifest of another schema, a missing BVH, song or
+// Throws dancepro::Error naming the file for a manifest that augment::read_manifest refuses
+// (augment/manifest_reader.hpp: the rules eval reads manifests with too), a missing BVH, song or
 // gt_index, a copy whose frame count disagrees with its professional, or a recipe that does not
 // validate. Songs are decoded with libsndfile (absent on the GPU machine: caches are made here).
 DanceSet read_augment_output(const AugmentOutputSource& source, const audio::FeaturePreset& preset);

@@ -1,6 +1,7 @@
 // A set of amateur dances with their professional sources and ground-truth alignments, read into
-// memory once as FK positions: everything the set metrics need (set_metrics.hpp), so that
-// several option sets can be evaluated without reading the files again.
+// memory once as FK positions (hence PositionSet; the training data's set of directions is
+// data::DanceSet): everything the set metrics need (set_metrics.hpp), so that several option sets
+// can be evaluated without reading the files again.
 #pragma once
 
 #include <Eigen/Core>

@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
 
     const AmateurManifest manifest = read_amateur_manifest(manifest_path, amateur_dir);
     const PositionSetOptions set_options{.joint_map = joint_map,
-                                      .music_beats = !no_beat_align && dancepro::audio::have_decoder()};
+                                         .music_beats = !no_beat_align && dancepro::audio::have_decoder()};
     // Errors about one dance name its file; one about the set as a whole names the manifest.
     const auto about_the_manifest = [&](auto&& compute) {
       try {

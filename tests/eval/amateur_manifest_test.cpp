@@ -92,7 +92,8 @@ TEST(AmateurManifest, RejectsAManifestOfAnotherSchema) {
 // ... and one whose copies lack their recipes, which the training sets need.
 TEST(AmateurManifest, RejectsAnItemWithoutItsKeyPoints) {
   std::string item = kItem;
-  item.erase(item.find(R"(, "keypoints")"), item.find(R"(, "keypoint_shifts")") - item.find(R"(, "keypoints")"));
+  const std::string keypoints = R"("keypoints": [0, 479],)";
+  item.erase(item.find(keypoints), keypoints.size());
   try {
     read_amateur_manifest(write_manifest(manifest_of(item)));
     FAIL() << "accepted an item without keypoints";

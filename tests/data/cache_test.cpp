@@ -192,11 +192,12 @@ TEST(Cache, RejectsAFileThatIsNotACache) {
 std::vector<std::string> tensor_names(const nn::TensorFile& file) {
   std::vector<std::string> names;
   for (const auto& [name, tensor] : file.tensors) names.push_back(name);
+  std::sort(names.begin(), names.end());  // a safetensors file's tensors come in no fixed order
   return names;
 }
 
 // The names are the format Python readers see (cache.hpp's layout): each storage writes exactly
-// its own tensors, in this order.
+// its own tensors.
 TEST(Cache, WritesTheTensorsOfItsStorage) {
   const DanceSet set = synthetic::dance_set({300, 200}, 2, 5);
   const auto dir = test::output_dir("cache_tensor_names");
@@ -208,6 +209,8 @@ TEST(Cache, WritesTheTensorsOfItsStorage) {
   std::vector<std::string> stored = professional_and_songs, recipes = professional_and_songs;
   stored.insert(stored.end(), {"stored.directions", "stored.root_start", "stored.root_steps", "stored.gt_index"});
   recipes.insert(recipes.end(), {"recipe.keys", "recipe.shifted_keys", "recipe.weights", "recipe.pull"});
+  std::sort(stored.begin(), stored.end());
+  std::sort(recipes.begin(), recipes.end());
   EXPECT_EQ(tensor_names(nn::read_tensor_file(dir / "stored.safetensors")), stored);
   EXPECT_EQ(tensor_names(nn::read_tensor_file(dir / "recipes.safetensors")), recipes);
 }

@@ -5,7 +5,7 @@
 //   train-align --dump-config
 #include "dancepro/train/align_training.hpp"
 #include "dancepro/train/training_config.hpp"
-#include "dancepro/train/training_tool.hpp"
+#include "training_tool.hpp"
 
 int main(int argc, char** argv) {
   namespace train = dancepro::train;

@@ -6,7 +6,7 @@
 //   train-enhance --dump-config
 #include "dancepro/train/enhance_training.hpp"
 #include "dancepro/train/training_config.hpp"
-#include "dancepro/train/training_tool.hpp"
+#include "training_tool.hpp"
 
 int main(int argc, char** argv) {
   namespace train = dancepro::train;

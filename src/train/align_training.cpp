@@ -24,14 +24,14 @@ LoopEnd train_alignment(const AlignTrainingConfig& config, const std::string& co
                         const RunDirectory& run, bool resume, Communicator* communicator) {
   const auto started = std::chrono::steady_clock::now();  // time_limit_s counts loading too
   validate(config);
-  const bool leader = communicator == nullptr || communicator->leader();
-  const int rank = communicator ? communicator->rank() : 0, world = communicator ? communicator->world_size() : 1;
   // Everything a start can fail on is checked before the run directory exists or anything is
   // printed (begin_run): the device, the data, the checkpoint.
-  StartReport report;
-  const c10::Device device = start_training(rank_schedule(config.training, communicator), report);
-  const StageData data = load_stage_data(config.data, config.training.threads, report, /*with_val=*/leader);
-  if (communicator) report.push_back(data_parallel_line(*communicator, config.training.batch_size));
+  StageStart start = start_stage(config.training, config.data, communicator);
+  const bool leader = start.leader;
+  const int rank = start.rank, world = start.world;
+  StartReport& report = start.report;
+  const c10::Device device = start.device;
+  const StageData& data = start.data;
 
   nn::AlignNet net(config.model);
   net->to(device);

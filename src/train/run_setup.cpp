@@ -70,6 +70,17 @@ StageData load_stage_data(const DataConfig& config, int threads, StartReport& re
   return data;
 }
 
+StageStart start_stage(const ScheduleConfig& schedule, const DataConfig& data, Communicator* communicator) {
+  StageStart start;
+  start.leader = communicator == nullptr || communicator->leader();
+  start.rank = communicator ? communicator->rank() : 0;
+  start.world = communicator ? communicator->world_size() : 1;
+  start.device = start_training(rank_schedule(schedule, communicator), start.report);
+  start.data = load_stage_data(data, schedule.threads, start.report, /*with_val=*/start.leader);
+  if (communicator) start.report.push_back(data_parallel_line(*communicator, schedule.batch_size));
+  return start;
+}
+
 ScheduleConfig rank_schedule(const ScheduleConfig& schedule, const Communicator* communicator) {
   ScheduleConfig own = schedule;
   if (communicator != nullptr) own.device = communicator->device().str();

@@ -44,6 +44,19 @@ ScheduleConfig rank_schedule(const ScheduleConfig& schedule, const Communicator*
 // The report's line for a data-parallel run: ranks, backend, the global batch's shards.
 std::string data_parallel_line(const Communicator& communicator, int batch_size);
 
+// What both stages' starts share, in order: who this process is among the ranks, its device
+// (start_training of its rank_schedule), the data (the val split on the leader only) and, in a
+// data-parallel run, the data_parallel_line.
+struct StageStart {
+  bool leader = true;
+  int rank = 0;
+  int world = 1;
+  StartReport report;
+  c10::Device device{c10::kCPU};
+  StageData data;
+};
+StageStart start_stage(const ScheduleConfig& schedule, const DataConfig& data, Communicator* communicator);
+
 // The data.* and training.* keys that plan a stage's batches (data::plan_batch).
 data::BatchingOptions batching_options(const DataConfig& data, const ScheduleConfig& schedule);
 

@@ -1,4 +1,5 @@
-// The command line the two training tools share (tools/train-align.cpp, tools/train-enhance.cpp):
+// The command line the two training tools share (train-align.cpp, train-enhance.cpp); it lives
+// beside them so that CLI11 stays out of the libraries' public headers:
 //   TOOL --config FILE.yaml --run-dir DIR [key=value ...]   a new run
 //   TOOL --resume DIR [key=value ...]                        continue it exactly where it stopped
 //   TOOL --dump-config                                       the commented reference config

@@ -106,6 +106,8 @@ training:
   bf16: true
   # a model file of this network whose weights start a new run ("": random init)
   init_model: ""
+  # data-parallel runs: seconds a rank waits for the others (a step, rank 0's validation) before failing
+  dist_timeout_s: 1800.0
 finetune:
   # epochs on the alignment network's DTW paths after training.epochs (0: none)
   epochs: 100

@@ -154,6 +154,20 @@ std::vector<int> kinematic_beats(const motion::Motion& motion_60, const motion::
   return eval::motion_beats(motion::global_positions(motion_60), motion_60.joint_count(), canonical);
 }
 
+// The band in 60-fps frames; a band narrower than one frame would allow only the diagonal.
+int band_frames(double band_s) {
+  if (!(band_s >= 0) || !std::isfinite(band_s)) throw Error("--band: expected seconds ≥ 0, got " + std::to_string(band_s));
+  return band_s == 0 ? 0 : std::max(1, static_cast<int>(std::lround(band_s * kNetworkFps)));
+}
+
+// How a run warps the dance: --mode align always by the DTW path, --mode spatial never, --mode
+// full as the enhancement network was trained (its model.alignment).
+nn::EnhanceAlignment warp_of(const Models& models, EnhanceMode mode) {
+  if (mode == EnhanceMode::Spatial) return nn::EnhanceAlignment::None;
+  if (mode == EnhanceMode::Align || !models.enhance) return nn::EnhanceAlignment::Dtw;
+  return nn::enhance_alignment(models.enhance->config);
+}
+
 }  // namespace
 
 const char* mode_name(EnhanceMode mode) {
@@ -165,28 +179,18 @@ const char* mode_name(EnhanceMode mode) {
   return "full";
 }
 
+bool computes_alignment(const Models& models, EnhanceMode mode) {
+  return warp_of(models, mode) != nn::EnhanceAlignment::None;
+}
+
 EnhanceMode parse_mode(const std::string& name) {
   for (const EnhanceMode mode : {EnhanceMode::Full, EnhanceMode::Align, EnhanceMode::Spatial})
     if (name == mode_name(mode)) return mode;
   throw Error("--mode: expected full, align or spatial, got '" + name + "'");
 }
 
-// The band in 60-fps frames; a band narrower than one frame would allow only the diagonal.
-int band_frames(double band_s) {
-  if (!(band_s >= 0) || !std::isfinite(band_s)) throw Error("--band: expected seconds ≥ 0, got " + std::to_string(band_s));
-  return band_s == 0 ? 0 : std::max(1, static_cast<int>(std::lround(band_s * kNetworkFps)));
-}
-
 bool needs_alignment(EnhanceMode mode) { return mode != EnhanceMode::Spatial; }
 bool needs_enhancement(EnhanceMode mode) { return mode != EnhanceMode::Align; }
-
-// How a run warps the dance: --mode align always by the DTW path, --mode spatial never, --mode
-// full as the enhancement network was trained (its model.alignment).
-nn::EnhanceAlignment warp_of(const Models& models, EnhanceMode mode) {
-  if (mode == EnhanceMode::Spatial) return nn::EnhanceAlignment::None;
-  if (mode == EnhanceMode::Align || !models.enhance) return nn::EnhanceAlignment::Dtw;
-  return nn::enhance_alignment(models.enhance->config);
-}
 
 Enhancer::Enhancer(Models models, const c10::Device& device, bool bf16)
     : models_(std::move(models)), device_(device), bf16_(bf16) {}

@@ -54,8 +54,10 @@ WrittenResult enhance_to_files(const Enhancer& enhancer, const std::filesystem::
                                const std::filesystem::path& song, const EnhanceOptions& options,
                                const OutputPaths& paths, ReportContext context, const audio::DecodeOptions& decoding) {
   check_outputs(paths, dance, song);
-  if (!paths.plot.empty() && options.mode == EnhanceMode::Spatial)
-    throw Error(paths.plot.string(), "a plot shows the alignment, which --mode spatial does not compute");
+  if (!paths.plot.empty() && !computes_alignment(enhancer.models(), options.mode))
+    throw Error(paths.plot.string(), options.mode == EnhanceMode::Spatial
+                                         ? "a plot shows the alignment, which --mode spatial does not compute"
+                                         : "a plot shows the alignment, and this enhancement model was trained without one");
   context.dance = dance;
   context.song = song;
   context.output = paths.bvh;

@@ -12,7 +12,9 @@
 #include "dancepro/io/error.hpp"
 #include "dancepro/motion/forward_kinematics.hpp"
 #include "dancepro/motion/motion.hpp"
+#include "dancepro/pipeline/enhance_outputs.hpp"
 #include "pipeline_fixtures.hpp"
+#include "support/test_paths.hpp"
 
 namespace dancepro::pipeline {
 namespace {
@@ -122,6 +124,23 @@ TEST(Enhance, AModelTrainedWithoutAlignmentKeepsTheDancesTiming) {
   const EnhanceResult result =
       variant_enhancer("none").enhance(val_inputs().bvh, "dance.bvh", val_inputs().song, "song.mp3", {});
   for (std::size_t i = 0; i < result.alignment.size(); ++i) ASSERT_EQ(result.alignment[i], static_cast<double>(i));
+}
+
+TEST(Enhance, APlotOfARunWithoutAlignmentIsRefusedBeforeAnythingIsWritten) {
+  const std::filesystem::path dir = test::output_dir("enhance_plot_without_alignment");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const testing::ValInputs& v = val_inputs();
+  OutputPaths paths;
+  paths.bvh = dir / "out.bvh";
+  paths.report = dir / "out.json";
+  paths.plot = dir / "out.svg";
+  const ReportContext context;
+  EnhanceOptions options;
+  EXPECT_THROW(enhance_to_files(variant_enhancer("none"), v.files.bvh, v.files.song, options, paths, context), Error);
+  options.mode = EnhanceMode::Spatial;
+  EXPECT_THROW(enhance_to_files(shipped_enhancer(), v.files.bvh, v.files.song, options, paths, context), Error);
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
 }
 
 TEST(Enhance, AModelTrainedWithoutDtwIsWarpedByEachMusicFramesBestMatch) {

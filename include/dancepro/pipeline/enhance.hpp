@@ -42,6 +42,10 @@ namespace dancepro::pipeline {
 enum class EnhanceMode { Full, Align, Spatial };
 // "full", "align", "spatial".
 const char* mode_name(EnhanceMode mode);
+// Whether a run of `mode` with `models` computes the alignment network's affinity and path: not
+// --mode spatial, nor an enhancement network trained without alignment (model.alignment none).
+bool computes_alignment(const Models& models, EnhanceMode mode);
+
 // "full", "align" or "spatial"; throws dancepro::Error (naming --mode) for anything else.
 EnhanceMode parse_mode(const std::string& name);
 // Whether a mode needs the alignment network and the enhancement network.

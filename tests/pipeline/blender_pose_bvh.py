@@ -6,34 +6,19 @@ shows with the file's FK.
 
 The import keeps the file's axes (axis_forward='Y', axis_up='Z' is Blender's identity conversion),
 so heads are in the file's units and frame. FRAME counts from 0 (the file's first frame is the
-importer's frame_start, 1). DESIGN §4.1: the importer opens files with mode 'rU', which Debian's
-Python 3.11 rejects, so `open` is wrapped to drop the 'U'.
+importer's frame_start, 1).
 """
-import builtins
 import json
+import pathlib
 import sys
 
-_open = builtins.open
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "support"))
+import blender_bvh  # noqa: E402  (tests/support)
+import bpy  # noqa: E402
 
-
-def _open_without_u(file, mode="r", *args, **kwargs):
-    if isinstance(mode, str):
-        mode = mode.replace("U", "")
-    return _open(file, mode, *args, **kwargs)
-
-
-builtins.open = _open_without_u
-
-import bpy  # noqa: E402  (after the wrapper, which the importer's module must see)
-
-arguments = sys.argv[sys.argv.index("--") + 1:]
+arguments = blender_bvh.arguments()
 path, frames = arguments[0], [int(f) for f in arguments[1:]]
-
-bpy.ops.import_anim.bvh(filepath=path, axis_forward="Y", axis_up="Z", frame_start=1)
-armatures = [o for o in bpy.context.scene.objects if o.type == "ARMATURE"]
-if len(armatures) != 1:
-    raise SystemExit(f"expected one armature, found {len(armatures)}")
-armature = armatures[0]
+armature = blender_bvh.import_armature(path, axis_forward="Y", axis_up="Z", frame_start=1)
 poses = {}
 for frame in frames:
     bpy.context.scene.frame_set(1 + frame)

@@ -10,6 +10,8 @@ option(DANCEPRO_WITH_SOXR "Resample audio with libsoxr" ON)
 option(DANCEPRO_WERROR "Treat warnings as errors (CI)" OFF)
 option(DANCEPRO_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(DANCEPRO_FUZZ "Build the libFuzzer targets (clang)" OFF)
+option(DANCEPRO_WITH_C10D_BACKENDS
+       "Compile c10d's Gloo and NCCL process groups in where their headers are (data-parallel training)" ON)
 set(DANCEPRO_VENDOR_DIR "" CACHE PATH
     "Folder of pinned header-only libraries (Eigen, nlohmann/json, CLI11) that shadows /usr/include")
 

@@ -20,3 +20,8 @@ target_sources(dancepro_torch PRIVATE
   training_config.cpp
   validation.cpp
 )
+# Without the backends (a LibTorch whose c10d headers do not build here) data-parallel runs
+# are refused with a clear error; one process trains as ever.
+if(NOT DANCEPRO_WITH_C10D_BACKENDS)
+  set_source_files_properties(distributed.cpp PROPERTIES COMPILE_DEFINITIONS DANCEPRO_NO_C10D_BACKENDS=1)
+endif()

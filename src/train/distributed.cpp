@@ -2,7 +2,8 @@
 // signatures on LibTorch 1.13 (members of c10d::ProcessGroup) and 2.x (members of c10d::Backend,
 // which ProcessGroupGloo and ProcessGroupNCCL derive from there); only the base class differs.
 // Gloo and NCCL are compiled in when their headers are there: the Debian build has Gloo's
-// (libgloo-dev), the GPU machine's wheel has NCCL's (cmake finds nccl.h beside it).
+// (libgloo-dev), the GPU machine's wheel has NCCL's (cmake finds nccl.h beside it), unless the
+// build leaves them out (-DDANCEPRO_WITH_C10D_BACKENDS=OFF: DANCEPRO_NO_C10D_BACKENDS).
 #include "dancepro/train/distributed.hpp"
 
 #include <torch/torch.h>
@@ -14,14 +15,15 @@
 
 #include "dancepro/io/error.hpp"
 
-#if __has_include(<gloo/algorithm.h>)
+#if !defined(DANCEPRO_NO_C10D_BACKENDS) && __has_include(<gloo/algorithm.h>)
 #ifndef USE_C10D_GLOO
 #define USE_C10D_GLOO  // what the header guards itself with; LibTorch's config does not set it
 #endif
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #define DANCEPRO_HAVE_GLOO 1
 #endif
-#if defined(DANCEPRO_WITH_CUDA) && TORCH_VERSION_MAJOR >= 2 && __has_include(<nccl.h>)
+#if !defined(DANCEPRO_NO_C10D_BACKENDS) && defined(DANCEPRO_WITH_CUDA) && TORCH_VERSION_MAJOR >= 2 && \
+    __has_include(<nccl.h>)
 #ifndef USE_C10D_NCCL
 #define USE_C10D_NCCL
 #endif
@@ -30,6 +32,11 @@
 #define DANCEPRO_HAVE_NCCL 1
 #endif
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
+#if TORCH_VERSION_MAJOR >= 2
+#include <torch/csrc/distributed/c10d/Backend.hpp>
+#else
+#include <torch/csrc/distributed/c10d/ProcessGroup.hpp>
+#endif
 
 namespace dancepro::train {
 
@@ -70,7 +77,9 @@ std::string first_line(const char* what) {
               "(within training.dist_timeout_s): " + first_line(e.what()));
 }
 
+#ifdef DANCEPRO_HAVE_GLOO
 bool is_loopback(const std::string& host) { return host == "localhost" || host.rfind("127.", 0) == 0; }
+#endif
 
 }  // namespace
 

@@ -33,6 +33,7 @@ endif()
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 include(cmake/TorchHeader.cmake)
+include(cmake/Layers.cmake)
 
 add_subdirectory(src)
 add_subdirectory(tools)

@@ -1,11 +1,12 @@
 # The precompiled <torch/torch.h> and who gets it.
 #
-# Parsing LibTorch's headers costs ~15 s per translation unit, so the targets on dancepro_torch
-# share one precompiled header. But a forced precompiled header is not free either: a source that
+# Parsing LibTorch's headers costs ~15 s per translation unit, so the torch layers (nn, data,
+# train, pipeline) and the targets on them share one precompiled header, dancepro_nn's. But a forced precompiled header is not free either: a source that
 # never includes torch still pays for loading it (tools/export-model.cpp: 24 s with it, 6 s
 # without, GCC 12 -O3). dancepro_torch_header(TARGET) therefore gives the header only to the
 # sources that reach a torch, ATen or c10 header through their #include chain (scanned at
-# configure time through include/ and the source's own folder); the others compile without it.
+# configure time through the layers' include folders and the source's own); the others compile
+# without it.
 # A stale scan (a source gains a torch include after configuring) still builds correctly: that
 # source includes torch itself, without the speed-up, until the next configure.
 
@@ -27,7 +28,12 @@ function(_dancepro_reaches_torch file out)
       set(result TRUE)
       break()
     endif()
-    foreach(base "${PROJECT_SOURCE_DIR}/include" "${folder}" "${PROJECT_SOURCE_DIR}/tests")
+    # dancepro/LAYER/x.hpp lives in src/LAYER/include (cmake/Layers.cmake).
+    set(layer_include "")
+    if(name MATCHES "^dancepro/([a-z_]+)/")
+      set(layer_include "${PROJECT_SOURCE_DIR}/src/${CMAKE_MATCH_1}/include")
+    endif()
+    foreach(base ${layer_include} "${folder}" "${PROJECT_SOURCE_DIR}/tests")
       if(EXISTS "${base}/${name}" AND NOT IS_DIRECTORY "${base}/${name}")
         _dancepro_reaches_torch("${base}/${name}" child)
         if(child)
@@ -47,10 +53,10 @@ endfunction()
 # Gives TARGET's torch-reaching sources the shared precompiled header; call it after the
 # target's last source is added.
 function(dancepro_torch_header target)
-  if(target STREQUAL "dancepro_torch")
+  if(target STREQUAL "dancepro_nn")
     target_precompile_headers(${target} PRIVATE <torch/torch.h>)
   else()
-    target_precompile_headers(${target} REUSE_FROM dancepro_torch)
+    target_precompile_headers(${target} REUSE_FROM dancepro_nn)
   endif()
   get_target_property(sources ${target} SOURCES)
   get_target_property(source_dir ${target} SOURCE_DIR)

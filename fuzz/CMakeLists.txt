@@ -16,7 +16,7 @@ add_executable(fuzz_bvh_parser
   ${PROJECT_SOURCE_DIR}/src/motion/bvh_writer.cpp
   ${PROJECT_SOURCE_DIR}/src/io/error.cpp
   ${PROJECT_SOURCE_DIR}/src/io/atomic_file.cpp)
-target_include_directories(fuzz_bvh_parser PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(fuzz_bvh_parser PRIVATE ${PROJECT_SOURCE_DIR}/src/io/include ${PROJECT_SOURCE_DIR}/src/motion/include)
 # (Not dancepro_warnings: its -Wshadow=local is GCC-only; the main build checks these files.)
 target_link_libraries(fuzz_bvh_parser PRIVATE Eigen3::Eigen)
 target_compile_options(fuzz_bvh_parser PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

@@ -1,7 +1,8 @@
 # Sources of the align module (headers in include/dancepro/align/): CPU DTW (a portable and an
 # AVX2 kernel over one predecessor layout), bands, paths, the W/O-DTW baseline, and the batched
 # CUDA DTW when the build has CUDA.
-target_sources(dancepro PRIVATE
+dancepro_layer(align DEPENDS io)
+target_sources(dancepro_align PRIVATE
   band.cpp
   best_match.cpp
   dtw.cpp
@@ -10,6 +11,9 @@ target_sources(dancepro PRIVATE
   path.cpp
   strip_backpointers.cpp
 )
+target_link_libraries(dancepro_align PUBLIC Eigen3::Eigen)
+# Callers pass device pointers through plain C++ headers (dtw_cuda.hpp).
 if(DANCEPRO_WITH_CUDA)
-  target_sources(dancepro PRIVATE dtw_cuda.cu)
+  target_sources(dancepro_align PRIVATE dtw_cuda.cu)
+  target_link_libraries(dancepro_align PUBLIC CUDA::cudart)
 endif()

@@ -1,6 +1,7 @@
 # Sources of the audio module (headers in include/dancepro/audio/): decode → resample → STFT →
 # mel → dB → onsets → tempo → beats, the presets, the features of a dance, and encoding (Ogg/Opus).
-target_sources(dancepro PRIVATE
+dancepro_layer(audio DEPENDS io)
+target_sources(dancepro_audio PRIVATE
   decode.cpp
   wav.cpp
   resample.cpp
@@ -18,3 +19,10 @@ target_sources(dancepro PRIVATE
   music_features.cpp
   encode.cpp
 )
+target_link_libraries(dancepro_audio PUBLIC Eigen3::Eigen PRIVATE PkgConfig::FFTW3)
+if(DANCEPRO_WITH_SNDFILE)
+  target_link_libraries(dancepro_audio PRIVATE PkgConfig::SNDFILE)
+endif()
+if(DANCEPRO_WITH_SOXR)
+  target_link_libraries(dancepro_audio PRIVATE PkgConfig::SOXR)
+endif()

@@ -2,15 +2,12 @@
 #include "dancepro/augment/augment_job.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <functional>
 #include <mutex>
 #include <optional>
 #include <span>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "dancepro/augment/augment_dance.hpp"
@@ -18,6 +15,7 @@
 #include "dancepro/io/atomic_file.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/npy.hpp"
+#include "dancepro/io/parallel_for.hpp"
 #include "dancepro/io/progress.hpp"
 #include "dancepro/io/tool.hpp"
 #include "dancepro/motion/bvh.hpp"
@@ -143,11 +141,8 @@ AugmentReport run_augment_job(const AugmentJob& job) {
   const int ik_threads = std::max(1, io::resolve_threads(job.threads) / workers);
 
   std::vector<DanceOutcome> outcomes(dances.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr failure;
-  std::mutex mutex;  // guards `failure` and `progress`
-  std::optional<io::Progress> progress;
+  std::mutex progress_lock;
+  std::optional<io::Progress> progress;  // finishes its line on the way out, also when a dance fails
   if (job.show_progress) progress.emplace("augment", static_cast<std::int64_t>(dances.size()), "dances");
   // A manifest already in the folder describes copies this run is about to replace: it goes
   // before the first of them does, so that a run that dies (or is killed) midway leaves no
@@ -162,27 +157,13 @@ AugmentReport run_augment_job(const AugmentJob& job) {
     });
   };
 
-  const auto work = [&] {
-    while (!failed) {
-      const std::size_t i = next++;
-      if (i >= dances.size()) break;
-      try {
-        outcomes[i] = augment_one(dances[i], job, ik_threads, before_commit);
-      } catch (...) {
-        std::lock_guard lock(mutex);
-        if (!failure) failure = std::current_exception();
-        failed = true;
-      }
-      std::lock_guard lock(mutex);
-      if (progress) progress->advance();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  // The first dance that fails stops the others from starting; its error is the job's.
+  io::parallel_for(dances.size(), workers, [&](std::size_t i) {
+    outcomes[i] = augment_one(dances[i], job, ik_threads, before_commit);
+    const std::lock_guard lock(progress_lock);
+    if (progress) progress->advance();
+  });
   if (progress) progress->finish();
-  if (failure) std::rethrow_exception(failure);
 
   AugmentReport report;
   report.skipped = job.inputs.skipped;

@@ -1,5 +1,6 @@
 # Sources of the data module (headers in include/dancepro/data/).
-target_sources(dancepro_torch PRIVATE
+dancepro_layer(data DEPENDS io motion audio align augment nn)
+target_sources(dancepro_data PRIVATE
   alignment.cpp
   amateur_recipe.cpp
   amateur_resynthesis.cpp
@@ -13,3 +14,5 @@ target_sources(dancepro_torch PRIVATE
   octahedral.cpp
   training_set.cpp
 )
+target_link_libraries(dancepro_data PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp)
+dancepro_torch_header(dancepro_data)

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <numeric>
 #include <string>
-#include <thread>
 #include <unordered_map>
 
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/hashing.hpp"
+#include "dancepro/io/parallel_for.hpp"
 
 namespace dancepro::data {
 namespace {
@@ -214,14 +214,8 @@ Batch make_batch(const TrainingSet& set, std::span<const int> examples,
                   std::to_string(total));
     batch.real_frames += w.length;
   }
-  const int workers = static_cast<int>(std::clamp<std::int64_t>(request.threads, 1, std::max<std::int64_t>(size, 1)));
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w)
-    pool.emplace_back([&, w] {
-      for (std::int64_t b = w; b < size; b += workers) fill(b);
-    });
-  for (std::int64_t b = 0; b < size; b += workers) fill(b);
-  for (auto& t : pool) t.join();
+  io::parallel_for(static_cast<std::size_t>(size), request.threads,
+                   [&](std::size_t b) { fill(static_cast<std::int64_t>(b)); });
   return batch;
 }
 

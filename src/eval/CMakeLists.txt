@@ -1,5 +1,6 @@
 # Sources of the eval module (headers in include/dancepro/eval/): the metrics of DESIGN §6.
-target_sources(dancepro PRIVATE
+dancepro_layer(eval DEPENDS io motion audio align augment)
+target_sources(dancepro_eval PRIVATE
   summary.cpp
   time_error.cpp
   pose_error.cpp
@@ -13,3 +14,4 @@ target_sources(dancepro PRIVATE
   set_metrics.cpp
   set_report.cpp
 )
+target_link_libraries(dancepro_eval PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

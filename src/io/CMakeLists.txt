@@ -1,6 +1,7 @@
 # Errors, .npy files, atomic output files, progress reporting, YAML configs, tool scaffolding,
 # base64, gzip (the encodings of a `view` page's data) and PNG.
-target_sources(dancepro PRIVATE
+dancepro_layer(io)
+target_sources(dancepro_io PRIVATE
   error.cpp
   npy.cpp
   atomic_file.cpp
@@ -12,3 +13,6 @@ target_sources(dancepro PRIVATE
   utf8.cpp
   gzip.cpp
 )
+target_link_libraries(dancepro_io
+  PUBLIC Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp CLI11::CLI11 ZLIB::ZLIB)

@@ -1,5 +1,6 @@
 # Sources of the motion module (headers in include/dancepro/motion/).
-target_sources(dancepro PRIVATE
+dancepro_layer(motion DEPENDS io)
+target_sources(dancepro_motion PRIVATE
   bvh_file.cpp
   bvh_text_cursor.cpp
   bvh_reader.cpp
@@ -20,5 +21,6 @@ target_sources(dancepro PRIVATE
   foot_lock.cpp
 )
 # The joint map presets ship in the source tree (configs/skeletons/, joint_map.hpp).
-set_source_files_properties(joint_map.cpp TARGET_DIRECTORY dancepro PROPERTIES
+set_source_files_properties(joint_map.cpp PROPERTIES
   COMPILE_DEFINITIONS DANCEPRO_SKELETON_PRESET_DIR="${PROJECT_SOURCE_DIR}/configs/skeletons")
+target_link_libraries(dancepro_motion PUBLIC Eigen3::Eigen PRIVATE yaml-cpp::yaml-cpp)

@@ -1,5 +1,6 @@
 # Sources of the nn module (headers in include/dancepro/nn/).
-target_sources(dancepro_torch PRIVATE
+dancepro_layer(nn DEPENDS io motion)
+target_sources(dancepro_nn PRIVATE
   device.cpp
   network_config.cpp
   band_mask.cpp
@@ -16,3 +17,5 @@ target_sources(dancepro_torch PRIVATE
   model_file.cpp
   network_file.cpp
 )
+target_link_libraries(dancepro_nn PUBLIC dancepro_torch_deps PRIVATE nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp)
+dancepro_torch_header(dancepro_nn)

@@ -1,5 +1,6 @@
 # Sources of the pipeline module (headers in include/dancepro/pipeline/): `enhance` end to end.
-target_sources(dancepro_torch PRIVATE
+dancepro_layer(pipeline DEPENDS io motion audio align eval nn data train)
+target_sources(dancepro_pipeline PRIVATE
   affinity_plot.cpp
   beat_timing.cpp
   canonical_track.cpp
@@ -16,5 +17,7 @@ target_sources(dancepro_torch PRIVATE
   models.cpp
 )
 # The shipped models live in the source tree (data/models/, models.hpp).
-set_source_files_properties(models.cpp TARGET_DIRECTORY dancepro_torch PROPERTIES
+set_source_files_properties(models.cpp PROPERTIES
   COMPILE_DEFINITIONS DANCEPRO_MODEL_DIR="${PROJECT_SOURCE_DIR}/data/models")
+target_link_libraries(dancepro_pipeline PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp)
+dancepro_torch_header(dancepro_pipeline)

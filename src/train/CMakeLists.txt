@@ -1,5 +1,6 @@
 # Sources of the train module (headers in include/dancepro/train/).
-target_sources(dancepro_torch PRIVATE
+dancepro_layer(train DEPENDS io motion align eval nn data)
+target_sources(dancepro_train PRIVATE
   align_training.cpp
   alignment_paths.cpp
   autocast.cpp
@@ -20,6 +21,8 @@ target_sources(dancepro_torch PRIVATE
   training_config.cpp
   validation.cpp
 )
+target_link_libraries(dancepro_train PRIVATE nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp)
+dancepro_torch_header(dancepro_train)
 # Without the backends (a LibTorch whose c10d headers do not build here) data-parallel runs
 # are refused with a clear error; one process trains as ever.
 if(NOT DANCEPRO_WITH_C10D_BACKENDS)

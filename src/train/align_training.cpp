@@ -26,12 +26,7 @@ LoopEnd train_alignment(const AlignTrainingConfig& config, const std::string& co
   validate(config);
   // Everything a start can fail on is checked before the run directory exists or anything is
   // printed (begin_run): the device, the data, the checkpoint.
-  StageStart start = start_stage(config.training, config.data, communicator);
-  const bool leader = start.leader;
-  const int rank = start.rank, world = start.world;
-  StartReport& report = start.report;
-  const c10::Device device = start.device;
-  const StageData& data = start.data;
+  auto [leader, rank, world, report, device, data] = start_stage(config.training, config.data, communicator);
 
   nn::AlignNet net(config.model);
   net->to(device);

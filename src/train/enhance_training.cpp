@@ -41,12 +41,7 @@ LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string
   validate(config);
   // Everything a start can fail on is checked before the run directory exists or anything is
   // printed (begin_run): the device, the data, the alignment network, the checkpoint.
-  StageStart start = start_stage(config.training, config.data, communicator);
-  const bool leader = start.leader;
-  const int rank = start.rank, world = start.world;
-  StartReport& report = start.report;
-  const c10::Device device = start.device;
-  const StageData& data = start.data;
+  auto [leader, rank, world, report, device, data] = start_stage(config.training, config.data, communicator);
   const auto& schedule = config.training;
   const nn::EnhanceAlignment kind = nn::enhance_alignment(config.model);
   const std::string method = method_name(kind);

@@ -1,7 +1,8 @@
 # The `view` page (docs/view.md): the points of a dance, their quantised and compressed form, the
 # feedback file, the song to embed, and the page itself, whose HTML, CSS and scripts are the files
 # of web/viewer/, embedded at build time (cmake/EmbedFiles.cmake).
-target_sources(dancepro PRIVATE
+dancepro_layer(view DEPENDS io motion audio)
+target_sources(dancepro_view PRIVATE
   dance_points.cpp
   dance_frame.cpp
   limbs.cpp
@@ -22,8 +23,5 @@ set(_generated ${CMAKE_CURRENT_BINARY_DIR}/viewer_asset_data.cpp)
 dancepro_embed_files(OUTPUT ${_generated} HEADER dancepro/view/viewer_assets.hpp
                      NAMESPACE dancepro::view FUNCTION viewer_assets
                      BASE_DIR ${PROJECT_SOURCE_DIR}/web/viewer FILES ${DANCEPRO_VIEWER_FILES})
-# The command lives in this directory and the library in the one above: a target here runs it,
-# and the library waits for that target.
-add_custom_target(dancepro_viewer_assets DEPENDS ${_generated})
-target_sources(dancepro PRIVATE ${_generated})
-add_dependencies(dancepro dancepro_viewer_assets)
+target_sources(dancepro_view PRIVATE ${_generated})
+target_link_libraries(dancepro_view PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

@@ -28,7 +28,7 @@ if(TARGET test_audio)
   # The 60 songs of the full set (~5 s of CPU) need build/data/aistpp-full: label `long`, which
   # the ci and release test presets exclude. Run it with `ctest --preset long`.
   add_executable(test_audio_long music_features_full_set_test.cpp golden_cases.cpp)
-  target_link_libraries(test_audio_long PRIVATE dancepro_warnings dancepro_test_support
+  target_link_libraries(test_audio_long PRIVATE dancepro_warnings dancepro_audio dancepro_test_support
                         GTest::gtest_main nlohmann_json::nlohmann_json)
   gtest_discover_tests(test_audio_long DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 600
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

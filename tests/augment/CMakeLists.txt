@@ -1,5 +1,5 @@
 # Tests of the augment module, one file per source file of src/augment/, and the tool end to end.
-dancepro_test_suite(augment SOURCES
+dancepro_test_suite(augment USES eval SOURCES
   config_test.cpp
   random_stream_test.cpp
   motion_beats_test.cpp
@@ -21,6 +21,6 @@ add_dependencies(test_augment augment)
 # label `long`, which the ci and release test presets exclude. Run it with
 # `ctest --test-dir build/release -L long -R Faithfulness --verbose`.
 add_executable(test_augment_long faithfulness_test.cpp)
-target_link_libraries(test_augment_long PRIVATE dancepro_warnings dancepro_test_support GTest::gtest_main)
+target_link_libraries(test_augment_long PRIVATE dancepro_warnings dancepro_augment dancepro_eval dancepro_test_support GTest::gtest_main)
 gtest_discover_tests(test_augment_long DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 600
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,6 +1,6 @@
 # Tests of the data module, one file per source file of src/data/, plus two helpers: made-up
 # dances (synthetic_dances) and the shared amateur_val set read once (amateur_val_set).
-dancepro_test_suite(data TORCH SOURCES
+dancepro_test_suite(data TORCH USES eval SOURCES
   ablation_alignment_test.cpp
   alignment_test.cpp
   amateur_recipe_test.cpp

@@ -1,5 +1,5 @@
 # Tests of the motion module, one file per source file of src/motion/.
-dancepro_test_suite(motion SOURCES
+dancepro_test_suite(motion USES eval SOURCES
   bvh_file_test.cpp
   bvh_reader_test.cpp
   bvh_reader_errors_test.cpp
@@ -26,13 +26,13 @@ add_dependencies(test_motion inspect features)  # the *_tool_test.cpp files run 
 # `long`, which the ci and release test presets exclude. Run it with
 # `ctest --preset long`.
 add_executable(test_motion_long bvh_full_set_round_trip_test.cpp)
-target_link_libraries(test_motion_long PRIVATE dancepro_warnings dancepro_test_support GTest::gtest_main)
+target_link_libraries(test_motion_long PRIVATE dancepro_warnings dancepro_motion dancepro_test_support GTest::gtest_main)
 gtest_discover_tests(test_motion_long DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 600
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # The kinematics on the same 1,020 dances (about 12 s of CPU), label `long` as well.
 add_executable(test_kinematics_long kinematics_full_set_test.cpp)
-target_link_libraries(test_kinematics_long PRIVATE dancepro_warnings dancepro_test_support
+target_link_libraries(test_kinematics_long PRIVATE dancepro_warnings dancepro_motion dancepro_test_support
                       GTest::gtest_main)
 gtest_discover_tests(test_kinematics_long DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 600
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

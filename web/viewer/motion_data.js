@@ -3,7 +3,7 @@
 //
 // A dance's positions are int16 steps on a grid (p = origin + scale * q, one scale and origin per
 // dance), stored per coordinate track as differences modulo 2^16 in a low and a high byte plane,
-// gzip-compressed and base64-encoded (include/dancepro/view/quantised_positions.hpp says why).
+// gzip-compressed and base64-encoded (src/view/include/dancepro/view/quantised_positions.hpp says why).
 'use strict';
 
 const MotionData = (() => {

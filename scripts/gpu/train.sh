@@ -116,10 +116,13 @@ export_model() {
   log "$file: $(du -h "$file" | cut -f1)"
 }
 
-# RUN's config.yaml, metrics.csv and LOG packed as FILE (≈ kB).
+# RUN's config.yaml, metrics.csv and LOG packed as FILE (≈ kB); a run stopped inside its first
+# epoch has no metrics.csv yet.
 pack_run() {
-  local run=$1 logfile=$2 file=$3
-  tar -cJf "$file" -C "$run" config.yaml metrics.csv -C "$PWD/$(dirname "$logfile")" "$(basename "$logfile")"
+  local run=$1 logfile=$2 file=$3 name
+  local files=()
+  for name in config.yaml metrics.csv; do [[ -f $run/$name ]] && files+=("$name"); done
+  tar -cJf "$file" -C "$run" "${files[@]}" -C "$PWD/$(dirname "$logfile")" "$(basename "$logfile")"
 }
 
 # The last row of RUN's metrics.csv: "epochs seconds".

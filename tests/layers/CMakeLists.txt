@@ -1,6 +1,7 @@
 # The layer rules of cmake/Layers.cmake on a two-layer fixture: a declared include builds; an
-# undeclared one, a leaked include path and a cycle each fail (a few seconds a case).
-foreach(case declared undeclared leaked cycle)
+# undeclared one, a leaked include path, a cycle and a dependency on a target that is no layer each
+# fail (a few seconds a case).
+foreach(case declared undeclared leaked cycle not_a_layer)
   add_test(NAME LayerRules.${case}
            COMMAND ${CMAKE_COMMAND} -DCASE=${case} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fixture-builds -DGENERATOR=${CMAKE_GENERATOR}

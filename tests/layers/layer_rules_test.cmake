@@ -1,10 +1,11 @@
 # One case of the layer rules (cmake/Layers.cmake), on the two-layer project in fixture/:
-#   cmake -DCASE=declared|undeclared|leaked|cycle -DSOURCE_DIR=<repo> -DWORK_DIR=<dir>
+#   cmake -DCASE=declared|undeclared|leaked|cycle|not_a_layer -DSOURCE_DIR=<repo> -DWORK_DIR=<dir>
 #         -DGENERATOR=<gen> -DCXX=<compiler> -P layer_rules_test.cmake
 # declared    top declares base: it builds
 # undeclared  top includes base's header without declaring it: the include is not found
 # leaked      as undeclared, but base's headers reach every target: the layer check fails the build
 # cycle       base declares top, which comes after it: configuring fails
+# not_a_layer top declares `warnings`, a target named dancepro_warnings but no layer: configuring fails
 set(fixture ${SOURCE_DIR}/tests/layers/fixture)
 set(build ${WORK_DIR}/${CASE})
 file(REMOVE_RECURSE ${build})
@@ -23,6 +24,10 @@ elseif(CASE STREQUAL "cycle")
   list(APPEND options -DTOP_DEPENDS=base -DBASE_DEPENDS=top)
   set(fails_at configure)
   set(expected "layer base: depends on 'top', which is not a layer declared before it")
+elseif(CASE STREQUAL "not_a_layer")
+  list(APPEND options -DTOP_DEPENDS=warnings)
+  set(fails_at configure)
+  set(expected "layer top: depends on 'warnings', which is not a layer declared before it")
 else()
   message(FATAL_ERROR "unknown CASE '${CASE}'")
 endif()

@@ -27,6 +27,7 @@
 #include "dancepro/audio/decode.hpp"
 #include "dancepro/audio/music_features.hpp"
 #include "dancepro/eval/kinetic_features.hpp"
+#include "dancepro/io/choices.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/npy.hpp"
 #include "dancepro/io/tool.hpp"
@@ -44,41 +45,19 @@ using namespace dancepro;
 enum class MusicKind { Mel, Db, Norm, Clip, Onset, Beats };
 enum class DanceKind { Directions, Motion, Kinetic };
 
-template <class Kind>
-struct KindName {
-  const char* name;  // the --kind spelling
-  Kind kind;
-};
-
-constexpr std::array<KindName<MusicKind>, 6> kMusicKinds = {{{"mel", MusicKind::Mel},
+constexpr std::array<io::Choice<MusicKind>, 6> kMusicKinds = {{{"mel", MusicKind::Mel},
                                                              {"db", MusicKind::Db},
                                                              {"norm", MusicKind::Norm},
                                                              {"clip", MusicKind::Clip},
                                                              {"onset", MusicKind::Onset},
                                                              {"beats", MusicKind::Beats}}};
-constexpr std::array<KindName<DanceKind>, 3> kDanceKinds = {
+constexpr std::array<io::Choice<DanceKind>, 3> kDanceKinds = {
     {{"directions", DanceKind::Directions}, {"motion", DanceKind::Motion}, {"kinetic", DanceKind::Kinetic}}};
-
-template <class Kind, std::size_t N>
-const char* name_of(const std::array<KindName<Kind>, N>& kinds, Kind kind) {
-  for (const auto& k : kinds)
-    if (k.kind == kind) return k.name;
-  return "?";
-}
-
-// "a|b|c", for --help.
-template <class Kind, std::size_t N>
-std::string spellings(const std::array<KindName<Kind>, N>& kinds) {
-  std::string out;
-  for (const auto& k : kinds) out += (out.empty() ? "" : "|") + std::string(k.name);
-  return out;
-}
 
 // `text` as a kind of this input; otherwise the tool's one error line.
 template <class Kind, std::size_t N>
-Kind parse_kind(const std::array<KindName<Kind>, N>& kinds, const std::string& text) {
-  for (const auto& k : kinds)
-    if (text == k.name) return k.kind;
+Kind parse_kind(const std::array<io::Choice<Kind>, N>& kinds, const std::string& text) {
+  if (const std::optional<Kind> kind = io::find_choice(kinds, text)) return *kind;
   throw Error("--kind " + text + ": not a kind of this input");
 }
 
@@ -101,7 +80,7 @@ void require_finite(std::span<const float> values, const std::string& input, con
                              ": the input's numbers are too large for float32 features");
 }
 
-const char* kind_name(const MusicRequest& r) { return name_of(kMusicKinds, r.kind); }
+const char* kind_name(const MusicRequest& r) { return io::choice_name(kMusicKinds, r.kind); }
 
 void write_frames_by_bands(const MusicRequest& r, const audio::Spectrogram& s) {
   require_finite(std::span<const float>(s.data(), static_cast<std::size_t>(s.size())), r.song, kind_name(r));
@@ -194,7 +173,7 @@ motion::JointMap joint_map_for(const motion::Skeleton& skeleton, const DanceRequ
   throw Error(r.bvh, "no skeleton preset matches this hierarchy: give --skeleton MAP.yaml");
 }
 
-const char* kind_name(const DanceRequest& r) { return name_of(kDanceKinds, r.kind); }
+const char* kind_name(const DanceRequest& r) { return io::choice_name(kDanceKinds, r.kind); }
 
 void write_frames_by_channels(const DanceRequest& r, std::span<const double> values,
                               std::int64_t channels) {
@@ -264,8 +243,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--set", music.overrides, "preset overrides, key=value (e.g. stft.hop=512)");
   app.add_option("--kind", kind,
-                 "--music: " + spellings(kMusicKinds) + " (default " + name_of(kMusicKinds, music.kind) +
-                     "); --dance: " + spellings(kDanceKinds) + " (default " + name_of(kDanceKinds, dance.kind) + ")");
+                 "--music: " + io::join_choices(kMusicKinds, "|", "|") + " (default " + io::choice_name(kMusicKinds, music.kind) +
+                     "); --dance: " + io::join_choices(kDanceKinds, "|", "|") + " (default " + io::choice_name(kDanceKinds, dance.kind) + ")");
   app.add_option("--fps", music.fps, "motion frame rate (exact: hop = sample_rate / fps)");
   app.add_option("--frames", music.frames, "the dance's frame count (for --kind clip)");
   app.add_option("--out", out, "the .npy file to write")->required();

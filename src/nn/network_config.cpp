@@ -2,18 +2,12 @@
 
 #include <functional>
 #include <numeric>
+#include <optional>
 
 #include "dancepro/io/error.hpp"
 
 namespace dancepro::nn {
 namespace {
-
-template <class Enum, std::size_t N>
-std::vector<std::string> names_of(const std::array<ConfigChoice<Enum>, N>& choices) {
-  std::vector<std::string> names;
-  for (const auto& c : choices) names.push_back(c.name);
-  return names;
-}
 
 [[noreturn]] void fail(const std::string& path, const std::string& message) {
   throw Error(path + ": " + message);
@@ -21,13 +15,9 @@ std::vector<std::string> names_of(const std::array<ConfigChoice<Enum>, N>& choic
 
 // `text` as its enum; otherwise "PATH: expected a, b or c, got 'text'".
 template <class Enum, std::size_t N>
-Enum parse_choice(const std::array<ConfigChoice<Enum>, N>& choices, const std::string& text, const std::string& path) {
-  std::string expected;
-  for (std::size_t i = 0; i < N; ++i) {
-    if (text == choices[i].name) return choices[i].value;
-    expected += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string(choices[i].name);
-  }
-  fail(path, "expected " + expected + ", got '" + text + "'");
+Enum parse_choice(const std::array<io::Choice<Enum>, N>& choices, const std::string& text, const std::string& path) {
+  if (const std::optional<Enum> value = io::find_choice(choices, text)) return *value;
+  fail(path, "expected " + io::join_choices(choices, ", ", " or ") + ", got '" + text + "'");
 }
 
 void add_conv_stack(io::ConfigSchema& schema, const std::string& prefix, ConvStackConfig& c,
@@ -39,9 +29,9 @@ void add_conv_stack(io::ConfigSchema& schema, const std::string& prefix, ConvSta
   schema.emplace_back(prefix + ".kernel", &c.kernel,
                       "conv kernel size (reflection padding (k-1)/2 left, k/2 right)");
   schema.emplace_back(prefix + ".norm", &c.norm, "norm after each conv",
-                      names_of(kConvNorms));
+                      io::choice_names(kConvNorms));
   schema.emplace_back(prefix + ".activation", &c.activation, "activation after each conv",
-                      names_of(kConvActivations));
+                      io::choice_names(kConvActivations));
   schema.emplace_back(prefix + ".leaky_slope", &c.leaky_slope, "negative slope of leaky_relu");
 }
 
@@ -53,7 +43,7 @@ void add_transformer(io::ConfigSchema& schema, TransformerConfig& c) {
   schema.emplace_back("model.transformer.dropout", &c.dropout,
                       "dropout on attention probabilities, sublayer outputs and feed-forward");
   schema.emplace_back("model.transformer.activation", &c.activation,
-                      "feed-forward activation", names_of(kFeedForwardActivations));
+                      "feed-forward activation", io::choice_names(kFeedForwardActivations));
 }
 
 void add_attention(io::ConfigSchema& schema, AttentionConfig& c) {
@@ -133,7 +123,7 @@ io::ConfigSchema enhance_net_schema(EnhanceNetConfig& config) {
   schema.emplace_back("model.alignment", &config.alignment,
                       "the warp it is trained and run with: dtw (the paper's model), best_match "
                       "(W/O DTW) or none (W/O Alignment: the identity)",
-                      names_of(kEnhanceAlignments));
+                      io::choice_names(kEnhanceAlignments));
   return schema;
 }
 

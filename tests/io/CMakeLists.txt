@@ -10,4 +10,5 @@ dancepro_test_suite(io SOURCES
   base64_test.cpp
   gzip_test.cpp
   parallel_for_test.cpp
+  choices_test.cpp
 )

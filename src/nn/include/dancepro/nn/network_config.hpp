@@ -8,30 +8,26 @@
 #include <string>
 #include <vector>
 
+#include "dancepro/io/choices.hpp"
 #include "dancepro/io/config.hpp"
 
 namespace dancepro::nn {
 
 // The string options of the configs keep their YAML spellings (what a config file and a model
 // file's stored config say); the networks take them as these enums, parsed once by the functions
-// below, which validate() calls. Each table is the one list of a choice's spellings: the schema's
-// allowed values and the parser both come from it.
-template <class Enum>
-struct ConfigChoice {
-  const char* name;  // the YAML spelling
-  Enum value;
-};
+// below, which validate() calls. Each table (io/choices.hpp) is the one list of a choice's
+// spellings: the schema's allowed values and the parser both come from it.
 
 enum class ConvNorm { None, Batch, Instance };
-inline constexpr std::array<ConfigChoice<ConvNorm>, 3> kConvNorms = {
+inline constexpr std::array<io::Choice<ConvNorm>, 3> kConvNorms = {
     {{"none", ConvNorm::None}, {"batch", ConvNorm::Batch}, {"instance", ConvNorm::Instance}}};
 
 enum class ConvActivation { Relu, LeakyRelu };
-inline constexpr std::array<ConfigChoice<ConvActivation>, 2> kConvActivations = {
+inline constexpr std::array<io::Choice<ConvActivation>, 2> kConvActivations = {
     {{"relu", ConvActivation::Relu}, {"leaky_relu", ConvActivation::LeakyRelu}}};
 
 enum class FeedForwardActivation { Relu, Gelu };
-inline constexpr std::array<ConfigChoice<FeedForwardActivation>, 2> kFeedForwardActivations = {
+inline constexpr std::array<io::Choice<FeedForwardActivation>, 2> kFeedForwardActivations = {
     {{"relu", FeedForwardActivation::Relu}, {"gelu", FeedForwardActivation::Gelu}}};
 
 // A stack of conv blocks (DESIGN §5.4 "Common conv block"): ReflectionPad1d((k−1)/2, k/2) →
@@ -108,7 +104,7 @@ struct EnhanceNetConfig {
   bool use_transformer = true;
   std::string alignment = "dtw";  // dtw | best_match | none (EnhanceAlignment)
 };
-inline constexpr std::array<ConfigChoice<EnhanceAlignment>, 3> kEnhanceAlignments = {
+inline constexpr std::array<io::Choice<EnhanceAlignment>, 3> kEnhanceAlignments = {
     {{"dtw", EnhanceAlignment::Dtw}, {"best_match", EnhanceAlignment::BestMatch}, {"none", EnhanceAlignment::None}}};
 
 // The string options as their enums. Each throws dancepro::Error naming the field and the

@@ -57,26 +57,11 @@ class Fields {
   }
 
   std::vector<int> integers(const char* key) const {
-    const json& value = at(key);
-    const std::string rule = std::string("'") + key + "' must be a list of integers";
-    if (!value.is_array()) fail(rule);
-    std::vector<int> out;
-    for (const json& v : value) {
-      if (!v.is_number_integer()) fail(rule);
-      out.push_back(v.get<int>());
-    }
-    return out;
+    return list<int>(at(key), key, "integers", [](const json& v) { return v.is_number_integer(); });
   }
 
   std::vector<double> numbers(const json& value, const std::string& name) const {
-    const std::string rule = "'" + name + "' must be a list of numbers";
-    if (!value.is_array()) fail(rule);
-    std::vector<double> out;
-    for (const json& v : value) {
-      if (!v.is_number()) fail(rule);
-      out.push_back(v.get<double>());
-    }
-    return out;
+    return list<double>(value, name, "numbers", [](const json& v) { return v.is_number(); });
   }
   std::vector<double> numbers(const char* key) const { return numbers(at(key), key); }
 
@@ -100,6 +85,19 @@ class Fields {
   }
 
  private:
+  // `value` as a list of T, each element passing `is` ("'NAME' must be a list of WHAT" otherwise).
+  template <class T, class Is>
+  std::vector<T> list(const json& value, const std::string& name, const char* what, Is is) const {
+    const std::string rule = "'" + name + "' must be a list of " + what;
+    if (!value.is_array()) fail(rule);
+    std::vector<T> out;
+    for (const json& v : value) {
+      if (!is(v)) fail(rule);
+      out.push_back(v.get<T>());
+    }
+    return out;
+  }
+
   const json& object_;
   std::string where_;
   const std::string& file_;

@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
   app.add_option("--list", r.list, "many dances: a file of lines DANCE SONG [OFFSET_S]")->check(CLI::ExistingFile);
   app.add_option("--model", r.model_dir, "folder with align.safetensors and enhance.safetensors (default: the shipped data/models)")
       ->check(CLI::ExistingDirectory);
-  app.add_option("--mode", r.mode, "full | align | spatial")->capture_default_str();
+  app.add_option("--mode", r.mode, mode_names(" | ", " | "))->capture_default_str();
   app.add_option("--preset", r.preset, "music features: exact | official (default: the preset the model was trained on)");
   app.add_option("--music-offset", r.options.music_offset_s, "where in the song the dance starts, in seconds")
       ->capture_default_str();

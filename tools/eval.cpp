@@ -76,7 +76,7 @@ std::pair<PositionSet, SetLabel> predicted_set(const Predictions& p, const Amate
 void write_feedback(const std::string& dir, const AmateurManifest& manifest, const PositionSet& input,
                     const PositionSet& enhanced, const Predictions& p) {
 #ifdef DANCEPRO_TOOL_WITH_TORCH
-  const bool has_path = !p.pred_dir.empty() || p.mode != "spatial";
+  const bool has_path = !p.pred_dir.empty() || dancepro::pipeline::needs_alignment(dancepro::pipeline::parse_mode(p.mode));
   dancepro::pipeline::write_set_feedback(dir, manifest, dancepro::pipeline::set_feedback(input, enhanced, has_path));
   std::printf("\nfeedback for %zu dances: %s (and feedback_set.json)\n", manifest.dances.size(), dir.c_str());
 #else

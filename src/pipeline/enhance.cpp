@@ -3,6 +3,7 @@
 #include <torch/torch.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -13,6 +14,7 @@
 #include "dancepro/data/song_features.hpp"
 #include "dancepro/data/network_inputs.hpp"
 #include "dancepro/eval/beat_align.hpp"
+#include "dancepro/io/choices.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/motion/forward_kinematics.hpp"
 #include "dancepro/motion/foot_lock.hpp"
@@ -22,6 +24,9 @@
 
 namespace dancepro::pipeline {
 namespace {
+
+constexpr std::array<io::Choice<EnhanceMode>, 3> kModes{{
+    {"full", EnhanceMode::Full}, {"align", EnhanceMode::Align}, {"spatial", EnhanceMode::Spatial}}};
 
 class Stopwatch {
  public:
@@ -170,23 +175,19 @@ nn::EnhanceAlignment warp_of(const Models& models, EnhanceMode mode) {
 
 }  // namespace
 
-const char* mode_name(EnhanceMode mode) {
-  switch (mode) {
-    case EnhanceMode::Full: return "full";
-    case EnhanceMode::Align: return "align";
-    case EnhanceMode::Spatial: return "spatial";
-  }
-  return "full";
-}
+const char* mode_name(EnhanceMode mode) { return io::choice_name(kModes, mode); }
 
 bool computes_alignment(const Models& models, EnhanceMode mode) {
   return warp_of(models, mode) != nn::EnhanceAlignment::None;
 }
 
 EnhanceMode parse_mode(const std::string& name) {
-  for (const EnhanceMode mode : {EnhanceMode::Full, EnhanceMode::Align, EnhanceMode::Spatial})
-    if (name == mode_name(mode)) return mode;
-  throw Error("--mode: expected full, align or spatial, got '" + name + "'");
+  if (const auto mode = io::find_choice(kModes, name)) return *mode;
+  throw Error("--mode: expected " + mode_names(", ", " or ") + ", got '" + name + "'");
+}
+
+std::string mode_names(std::string_view separator, std::string_view last_separator) {
+  return io::join_choices(kModes, separator, last_separator);
 }
 
 bool needs_alignment(EnhanceMode mode) { return mode != EnhanceMode::Spatial; }

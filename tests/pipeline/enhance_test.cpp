@@ -43,6 +43,18 @@ std::string failure(const motion::BvhFile& bvh, const audio::Audio& song, double
   return "";
 }
 
+TEST(Enhance, EveryModeIsReadBackFromItsName) {
+  for (const EnhanceMode mode : {EnhanceMode::Full, EnhanceMode::Align, EnhanceMode::Spatial})
+    EXPECT_EQ(parse_mode(mode_name(mode)), mode) << mode_name(mode);
+  EXPECT_EQ(mode_names(" | ", " | "), "full | align | spatial");
+  try {
+    parse_mode("Full");
+    ADD_FAILURE() << "a spelling with a capital was accepted";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "--mode: expected full, align or spatial, got 'Full'");
+  }
+}
+
 TEST(Enhance, TheOutputHasTheInputsLayoutLengthAndFrameTime) {
   const motion::BvhFile& input = val_inputs().bvh;
   const EnhanceResult result = run_mode(input, EnhanceMode::Full);

@@ -25,6 +25,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <c10/core/Device.h>
@@ -48,6 +49,8 @@ bool computes_alignment(const Models& models, EnhanceMode mode);
 
 // "full", "align" or "spatial"; throws dancepro::Error (naming --mode) for anything else.
 EnhanceMode parse_mode(const std::string& name);
+// The modes' spellings joined: "full | align | spatial" from (" | ", " | ").
+std::string mode_names(std::string_view separator, std::string_view last_separator);
 // Whether a mode needs the alignment network and the enhancement network.
 bool needs_alignment(EnhanceMode mode);
 bool needs_enhancement(EnhanceMode mode);

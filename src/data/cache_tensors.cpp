@@ -51,14 +51,23 @@ std::vector<std::int64_t> shape_of(const TensorSpec& spec, const Counts& counts)
   return shape;
 }
 
-void add_tensor(nn::TensorFile& file, Tensor tensor, const torch::Tensor& values, const Counts& counts) {
-  const TensorSpec& spec = kTensors[static_cast<std::size_t>(tensor)];
+namespace {
+
+// What the table expects of `spec`'s tensor ("Float [1, 20]"), or "" when `values` is just that.
+std::string expected_unless_matching(const TensorSpec& spec, const torch::Tensor& values, const Counts& counts) {
   const torch::ScalarType type = dtype_of(spec, counts.direction_bits);
   const std::vector<std::int64_t> shape = shape_of(spec, counts);
-  if (values.scalar_type() != type || values.sizes().vec() != shape)
+  if (values.scalar_type() == type && values.sizes().vec() == shape) return "";
+  return describe(type, shape);
+}
+
+}  // namespace
+
+void add_tensor(nn::TensorFile& file, Tensor tensor, const torch::Tensor& values, const Counts& counts) {
+  const TensorSpec& spec = kTensors[static_cast<std::size_t>(tensor)];
+  if (const std::string expected = expected_unless_matching(spec, values, counts); !expected.empty())
     throw std::logic_error(std::string("write_cache: tensor '") + spec.name + "' made as " +
-                           describe(values.scalar_type(), values.sizes().vec()) + ", the table says " +
-                           describe(type, shape));
+                           describe(values.scalar_type(), values.sizes().vec()) + ", the table says " + expected);
   file.tensors.emplace_back(spec.name, values);
 }
 
@@ -67,11 +76,9 @@ const torch::Tensor& tensor_of(const nn::TensorFile& file, Tensor tensor, const 
   const TensorSpec& spec = kTensors[static_cast<std::size_t>(tensor)];
   for (const auto& [name, t] : file.tensors) {
     if (name != spec.name) continue;
-    const torch::ScalarType type = dtype_of(spec, counts.direction_bits);
-    const std::vector<std::int64_t> shape = shape_of(spec, counts);
-    if (t.scalar_type() != type || t.sizes().vec() != shape)
+    if (const std::string expected = expected_unless_matching(spec, t, counts); !expected.empty())
       throw Error(origin, "tensor '" + name + "' has dtype " + std::string(c10::toString(t.scalar_type())) +
-                              " and shape " + c10::str(t.sizes()) + ", expected " + describe(type, shape));
+                              " and shape " + c10::str(t.sizes()) + ", expected " + expected);
     return t;
   }
   throw Error(origin, std::string("training cache lacks tensor '") + spec.name + "'");

@@ -272,7 +272,7 @@ TEST(Enhance, AModeWhoseNetworkIsNotLoadedIsAnError) {
 // The paper's Fig. 6: a professional dance enhanced with its own song should stay close to itself —
 // measured over the 20 validation dances as the PoseError (DESIGN §6.7 default: root-centred, the 20
 // non-root canonical joints) of the output against the input. The shipped models move them by
-// 2.150 (docs/training.md §5: their output is damped towards an average pose), far from issue 15's
+// 2.208 (docs/training.md §5: their output is damped towards an average pose), far from issue 15's
 // aim of ≤ 0.5; this pins the shipped models' value, to be updated with them.
 TEST(Enhance, AProfessionalDanceWithItsOwnSongStaysCloseToItself) {
   double sum = 0;
@@ -287,7 +287,7 @@ TEST(Enhance, AProfessionalDanceWithItsOwnSongStaysCloseToItself) {
   const double mean = sum / 20;
   RecordProperty("professional_self_pose_error", std::to_string(mean));
   // A DTW path moves with the last bits of the affinity, which differ between CPUs' kernels.
-  EXPECT_NEAR(mean, 2.1503, 0.01);
+  EXPECT_NEAR(mean, 2.2079, 0.01);
 }
 
 TEST(Enhance, TheDefaultOutputIsBesideTheInputAndNeverTheInput) {

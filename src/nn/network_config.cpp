@@ -2,7 +2,6 @@
 
 #include <functional>
 #include <numeric>
-#include <optional>
 
 #include "dancepro/io/error.hpp"
 
@@ -11,13 +10,6 @@ namespace {
 
 [[noreturn]] void fail(const std::string& path, const std::string& message) {
   throw Error(path + ": " + message);
-}
-
-// `text` as its enum; otherwise "PATH: expected a, b or c, got 'text'".
-template <class Enum, std::size_t N>
-Enum parse_choice(const std::array<io::Choice<Enum>, N>& choices, const std::string& text, const std::string& path) {
-  if (const std::optional<Enum> value = io::find_choice(choices, text)) return *value;
-  fail(path, "expected " + io::join_choices(choices, ", ", " or ") + ", got '" + text + "'");
 }
 
 void add_conv_stack(io::ConfigSchema& schema, const std::string& prefix, ConvStackConfig& c,
@@ -143,19 +135,19 @@ void validate(const AlignNetConfig& config) {
 }
 
 EnhanceAlignment enhance_alignment(const EnhanceNetConfig& config) {
-  return parse_choice(kEnhanceAlignments, config.alignment, "model.alignment");
+  return io::parse_choice(kEnhanceAlignments, config.alignment, "model.alignment");
 }
 
 ConvNorm conv_norm(const ConvStackConfig& convs, const std::string& prefix) {
-  return parse_choice(kConvNorms, convs.norm, prefix + ".norm");
+  return io::parse_choice(kConvNorms, convs.norm, prefix + ".norm");
 }
 
 ConvActivation conv_activation(const ConvStackConfig& convs, const std::string& prefix) {
-  return parse_choice(kConvActivations, convs.activation, prefix + ".activation");
+  return io::parse_choice(kConvActivations, convs.activation, prefix + ".activation");
 }
 
 FeedForwardActivation feedforward_activation(const TransformerConfig& transformer) {
-  return parse_choice(kFeedForwardActivations, transformer.activation, "model.transformer.activation");
+  return io::parse_choice(kFeedForwardActivations, transformer.activation, "model.transformer.activation");
 }
 
 void validate(const EnhanceNetConfig& config) {

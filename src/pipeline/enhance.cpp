@@ -181,10 +181,7 @@ bool computes_alignment(const Models& models, EnhanceMode mode) {
   return warp_of(models, mode) != nn::EnhanceAlignment::None;
 }
 
-EnhanceMode parse_mode(const std::string& name) {
-  if (const auto mode = io::find_choice(kModes, name)) return *mode;
-  throw Error("--mode: expected " + mode_names(", ", " or ") + ", got '" + name + "'");
-}
+EnhanceMode parse_mode(const std::string& name) { return io::parse_choice(kModes, name, "--mode"); }
 
 std::string mode_names(std::string_view separator, std::string_view last_separator) {
   return io::join_choices(kModes, separator, last_separator);

@@ -16,6 +16,16 @@ TEST(Choices, FindsTheValueOfASpellingAndNoneForOthers) {
   EXPECT_EQ(dancepro::io::find_choice(kShades, ""), std::nullopt);
 }
 
+TEST(Choices, ParsesASpellingOrSaysWhereItCameFromAndWhatItAllows) {
+  EXPECT_EQ(dancepro::io::parse_choice(kShades, "grey", "paint.shade"), Shade::Grey);
+  try {
+    dancepro::io::parse_choice(kShades, "Grey", "paint.shade");
+    ADD_FAILURE() << "a spelling with a capital was accepted";
+  } catch (const dancepro::Error& e) {
+    EXPECT_STREQ(e.what(), "paint.shade: expected light, dark or grey, got 'Grey'");
+  }
+}
+
 TEST(Choices, GivesEachValueItsSpelling) {
   for (const auto& choice : kShades) EXPECT_STREQ(dancepro::io::choice_name(kShades, choice.value), choice.name);
   EXPECT_STREQ(dancepro::io::choice_name(kShades, static_cast<Shade>(7)), "?");

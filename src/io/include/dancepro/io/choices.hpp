@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "dancepro/io/error.hpp"
+
 namespace dancepro::io {
 
 template <class Enum>
@@ -26,6 +28,11 @@ std::optional<Enum> find_choice(const std::array<Choice<Enum>, N>& choices, std:
     if (name == choice.name) return choice.value;
   return std::nullopt;
 }
+
+// The value spelt `text`; otherwise throws dancepro::Error("LABEL: expected a, b or c, got 'text'"),
+// LABEL naming where the text came from (a config key, a --option).
+template <class Enum, std::size_t N>
+Enum parse_choice(const std::array<Choice<Enum>, N>& choices, const std::string& text, const std::string& label);
 
 // The spelling of `value` ("?" for a value the table lacks).
 template <class Enum, std::size_t N>
@@ -54,6 +61,12 @@ std::string join_choices(const std::array<Choice<Enum>, N>& choices, std::string
     out += choices[i].name;
   }
   return out;
+}
+
+template <class Enum, std::size_t N>
+Enum parse_choice(const std::array<Choice<Enum>, N>& choices, const std::string& text, const std::string& label) {
+  if (const std::optional<Enum> value = find_choice(choices, text)) return *value;
+  throw Error(label + ": expected " + join_choices(choices, ", ", " or ") + ", got '" + text + "'");
 }
 
 }  // namespace dancepro::io

@@ -2,7 +2,7 @@
 # (model: nn::enhance_net_schema) and schedule — 100 epochs on the ground truth, then 100 on the
 # alignment network's DTW paths (finetune.*: set finetune.alignment_model to train-align's model).
 # Batches: data.layout bucketed (the same epochs and loss, a third of the padded frames; docs/training.md §6);
-# data.layout=padded is the authors' layout. Ablations (Table 2): model.alignment, model.use_convs, model.use_transformer.
+# data.layout=padded is the authors' layout. Ablations (Table 2): model.alignment, model.use_convs, model.use_transformer. Ours: model.residual.
 model:
   dance_enc:
     # input channels (60 bone-direction channels); must match the features
@@ -48,6 +48,8 @@ model:
   use_transformer: true
   # the warp it is trained and run with: dtw (the paper's model), best_match (W/O DTW) or none (W/O Alignment: the identity) (dtw|best_match|none)
   alignment: dtw
+  # true: the decoder's output is added to the amateur directions warped into music time (ours, not the authors'; it starts as the warp)
+  residual: false
 loss:
   # weight of the L1 loss on directions
   rec_w: 1.0

@@ -90,6 +90,20 @@ void add_pooled_alignment(const SparseAlignment& alignment, int total_length, in
       out[static_cast<std::size_t>(i / factor) * latent + i / factor] += scale;
 }
 
+std::vector<float> warp_frames(const SparseAlignment& alignment, std::span<const float> frames, int channels) {
+  const auto width = static_cast<std::size_t>(channels);
+  if (channels < 1 || frames.size() != static_cast<std::size_t>(alignment.frames) * width)
+    throw Error("warp_frames: expected " + std::to_string(alignment.frames) + " frames of " +
+                std::to_string(channels) + " values, got " + std::to_string(frames.size()) + " values");
+  std::vector<float> warped(frames.size(), 0.0f);
+  for (const auto& e : alignment.entries) {
+    const float* in = frames.data() + static_cast<std::size_t>(e.row) * width;
+    float* out = warped.data() + static_cast<std::size_t>(e.col) * width;
+    for (std::size_t c = 0; c < width; ++c) out[c] += e.weight * in[c];
+  }
+  return warped;
+}
+
 std::vector<std::int64_t> anchor_indices(const SparseAlignment& alignment) {
   std::vector<std::int64_t> anchor(alignment.frames, 0);
   std::vector<float> best(alignment.frames, 0.0f);  // an all-zero row keeps anchor 0

@@ -177,6 +177,7 @@ Batch make_batch(const TrainingSet& set, std::span<const int> examples,
     batch.professional_directions = zeros(kDirectionChannels);
     batch.bone_lengths = torch::zeros({size, kBoneCount}, torch::kFloat32);
     batch.alignment = torch::zeros({size, latent, latent}, torch::kFloat32);
+    if (request.warped_directions) batch.warped_directions = zeros(kDirectionChannels);
   }
   const auto fill = [&](std::int64_t b) {
     const int e = examples[b];
@@ -197,9 +198,16 @@ Batch make_batch(const TrainingSet& set, std::span<const int> examples,
       put_channels_first(copy.directions, kDirectionChannels, w, batch.amateur_directions, b);
       put_channels_first(pro.directions, kDirectionChannels, w, batch.professional_directions, b);
       std::copy(pro.bone_lengths.begin(), pro.bone_lengths.end(), batch.bone_lengths.data_ptr<float>() + b * kBoneCount);
-      add_pooled_alignment(crop_alignment(full, w), total, request.latent_factor, request.identity_padding,
+      const SparseAlignment cropped = crop_alignment(full, w);
+      add_pooled_alignment(cropped, total, request.latent_factor, request.identity_padding,
                            std::span<float>(batch.alignment.data_ptr<float>() + b * latent * latent,
                                             static_cast<std::size_t>(latent) * latent));
+      if (request.warped_directions) {
+        const std::span<const float> window(copy.directions.data() + static_cast<std::size_t>(w.start) * kDirectionChannels,
+                                            static_cast<std::size_t>(w.length) * kDirectionChannels);
+        put_channels_first(warp_frames(cropped, window, kDirectionChannels), kDirectionChannels, {0, w.length},
+                           batch.warped_directions, b);
+      }
     }
   };
   // Validate every window first, so that worker threads only copy.

@@ -56,12 +56,19 @@ torch::Tensor DecoderImpl::forward(torch::Tensor x) {
   return x;
 }
 
-EnhanceNetImpl::EnhanceNetImpl(const EnhanceNetConfig& config) : strides_(config.dance_enc.strides) {
+EnhanceNetImpl::EnhanceNetImpl(const EnhanceNetConfig& config)
+    : strides_(config.dance_enc.strides), residual_(config.residual) {
   validate(config);
   dance_enc = register_module(
       "dance_enc", Encoder(config.dance_enc, config.transformer, config.attention,
                            config.use_convs, config.use_transformer, PaddedOutput::Kept));
   decoder = register_module("decoder", Decoder(config.dance_enc.widths.back(), config.decoder));
+  if (residual_) {  // a residual network starts as the warp: its correction is zero
+    torch::NoGradGuard no_grad;
+    auto& last = *decoder->layers[decoder->layers->size() - 1]->as<torch::nn::Linear>();
+    last.weight.zero_();
+    last.bias.zero_();
+  }
 }
 
 int EnhanceNetImpl::padding_independent_length(int frames) const {
@@ -73,7 +80,7 @@ int EnhanceNetImpl::padding_independent_length(int frames) const {
 
 torch::Tensor EnhanceNetImpl::forward(const torch::Tensor& directions,
                                       const torch::Tensor& alignment,
-                                      const torch::Tensor& padding) {
+                                      const torch::Tensor& padding, const torch::Tensor& warped) {
   const torch::Tensor latent = dance_enc(directions, padding);  // [B, d, N]
   if (alignment.dim() != 3 || alignment.size(1) != latent.size(2) ||
       alignment.size(2) != latent.size(2))
@@ -81,6 +88,12 @@ torch::Tensor EnhanceNetImpl::forward(const torch::Tensor& directions,
                 std::to_string(latent.size(2)) + ", " + std::to_string(latent.size(2)) +
                 "], got " + c10::str(alignment.sizes()));
   torch::Tensor out = decoder(warp(latent, alignment));
+  if (residual_) {
+    if (!warped.defined() || !warped.sizes().equals(out.sizes()))
+      throw Error("enhance: a residual network needs the warped directions " + c10::str(out.sizes()) + ", got " +
+                  (warped.defined() ? c10::str(warped.sizes()) : std::string("none")));
+    out = out + warped.to(out.scalar_type());
+  }
   if (padding.defined()) out = out.masked_fill(padding.unsqueeze(1), 0.0);
   return out;
 }

@@ -116,6 +116,9 @@ io::ConfigSchema enhance_net_schema(EnhanceNetConfig& config) {
                       "the warp it is trained and run with: dtw (the paper's model), best_match "
                       "(W/O DTW) or none (W/O Alignment: the identity)",
                       io::choice_names(kEnhanceAlignments));
+  schema.emplace_back("model.residual", &config.residual,
+                      "true: the decoder's output is added to the amateur directions warped into music "
+                      "time (ours, not the authors'; it starts as the warp)");
   return schema;
 }
 

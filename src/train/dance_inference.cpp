@@ -157,11 +157,16 @@ std::vector<float> enhance_directions(nn::EnhanceNet& net, std::span<const float
   torch::Tensor pooled = torch::zeros({1, latent, latent}, torch::kFloat32);
   data::add_pooled_alignment(alignment, total, factor, identity_padding,
                              std::span<float>(pooled.data_ptr<float>(), static_cast<std::size_t>(latent) * latent));
+  torch::Tensor warped;
+  if (net->residual())
+    warped = channels_first(data::warp_frames(alignment, directions, data::kDirectionChannels), frames,
+                            data::kDirectionChannels, total)
+                 .to(device);
   torch::Tensor output;
   {
     AutocastScope autocast(device, bf16);
     output = net->forward(channels_first(directions, frames, data::kDirectionChannels, total).to(device),
-                          pooled.to(device), padding_mask(frames, total).to(device));
+                          pooled.to(device), padding_mask(frames, total).to(device), warped);
   }
   // [1, 60, T̄] → frames × 60.
   const torch::Tensor frame_major = output[0].narrow(1, 0, frames).t().to(torch::kFloat32).cpu().contiguous();

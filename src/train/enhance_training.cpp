@@ -118,6 +118,7 @@ LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string
       const bool identity_padding = finetuning || kind == nn::EnhanceAlignment::None;
       data::BatchRequest request = data::enhance_request(plan.padded_length, factor, identity_padding);
       request.threads = batch_threads;
+      request.warped_directions = net->residual();
       const std::vector<data::SparseAlignment>& alignments = finetuning ? train_finetune : train_identity;
       return make_shard_batch(data.train, plan, rank, world, request, alignments);
     };
@@ -133,8 +134,10 @@ LoopEnd train_enhancement(const EnhanceTrainingConfig& config, const std::string
       const torch::Tensor target = batch.professional_directions.to(device);
       {
         AutocastScope autocast(device, schedule.bf16);
+        const torch::Tensor warped = batch.warped_directions.defined() ? batch.warped_directions.to(device) : torch::Tensor();
         const torch::Tensor output =
-            net->forward(batch.amateur_directions.to(device), batch.alignment.to(device), padding).to(torch::kFloat32);
+            net->forward(batch.amateur_directions.to(device), batch.alignment.to(device), padding, warped)
+                .to(torch::kFloat32);
         // The authors' loss at T̄ = data.total_length whatever the batch's own T̄ (layout_losses.hpp).
         rec = reference_reconstruction_loss(output, target, padding, config.data.total_length);
         vel = reference_velocity_loss(output, target, batch.bone_lengths.to(device), padding, config.data.total_length);

@@ -120,5 +120,26 @@ TEST(Alignment, CropKeepsColumnsStochasticByMovingRowsToTheEdge) {
   }
 }
 
+TEST(Alignment, WarpedFramesAreTheColumnsAverageOfTheMatchedFrames) {
+  const auto gt = wavy_gt(120, 6);
+  const auto w = gt_alignment(gt);
+  // Two channels: the frame index and a constant — warped, the index becomes gt itself (the
+  // columns' mean row) and the constant stays (the columns sum to 1).
+  std::vector<float> frames(240);
+  for (int i = 0; i < 120; ++i) {
+    frames[2 * i] = static_cast<float>(i);
+    frames[2 * i + 1] = 1.0f;
+  }
+  const std::vector<float> warped = warp_frames(w, frames, 2);
+  ASSERT_EQ(warped.size(), 240u);
+  for (int j = 0; j < 120; ++j) {
+    // Tolerance: the two weights rounded once, two products and one sum in float32 at g ≤ 119
+    // (and at 1 for the constant).
+    EXPECT_NEAR(warped[2 * j], gt[j], test::rounding_bound(std::max(gt[j], 1.0), {4})) << "frame " << j;
+    EXPECT_NEAR(warped[2 * j + 1], 1.0, test::rounding_bound(1.0, {3})) << "frame " << j;
+  }
+  EXPECT_THROW(warp_frames(w, std::vector<float>(239), 2), Error);
+}
+
 }  // namespace
 }  // namespace dancepro::data

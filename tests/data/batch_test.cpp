@@ -104,6 +104,24 @@ TEST(Batch, PooledAlignmentColumnsSumToOneOverRealFrames) {
   EXPECT_EQ(sums.narrow(0, 38, 2).sum().item<float>(), 0.0f);
 }
 
+TEST(Batch, WarpedDirectionsAreTheCropsAmateurInMusicTime) {
+  const TrainingSet& set = small_set();
+  const std::vector<int> examples = {3};
+  const std::vector<CropWindow> windows = {{100, 256}};
+  BatchRequest request = enhance_request(320, 8, true);
+  EXPECT_FALSE(make_batch(set, examples, windows, request).warped_directions.defined());  // only on request
+  request.warped_directions = true;
+  const Batch b = make_batch(set, examples, windows, request);
+  ASSERT_EQ(b.warped_directions.sizes(), (std::vector<std::int64_t>{1, 60, 320}));
+  const auto& copy = set.dances.amateurs[3];
+  const std::vector<float> expected =
+      warp_frames(crop_alignment(set.gt_alignment[3], windows[0]),
+                  std::span<const float>(copy.directions).subspan(100 * 60, 256 * 60), 60);
+  for (int t : {0, 99, 255})
+    for (int c : {0, 29, 59}) EXPECT_EQ(b.warped_directions[0][c][t].item<float>(), expected[t * 60 + c]);
+  EXPECT_EQ(b.warped_directions[0].narrow(1, 256, 64).abs().sum().item<float>(), 0.0f);  // padding is zero
+}
+
 TEST(Batch, RejectsWindowsThatDoNotFit) {
   const TrainingSet& set = small_set();
   const std::vector<int> examples = {0};

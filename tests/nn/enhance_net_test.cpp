@@ -73,6 +73,42 @@ TEST(EnhanceNet, RejectsAnAlignmentAtFullResolution) {
   EXPECT_THROW(net(torch::randn({1, 60, 160}), torch::eye(160).unsqueeze(0), torch::Tensor()), Error);
 }
 
+EnhanceNetConfig residual_config() {
+  EnhanceNetConfig config;
+  config.residual = true;
+  return config;
+}
+
+TEST(EnhanceNet, AResidualNetworkStartsAsTheWarpAndLearnsACorrection) {
+  EnhanceNet net(residual_config());
+  EXPECT_EQ(parameter_count(*net), 2270652);  // the same weights, the last layer starting at zero
+  const std::int64_t total = 192;
+  const torch::Tensor padding = testing::padding_from_lengths({192, 77}, total);
+  const torch::Tensor warped = torch::randn({2, 60, total}).masked_fill(padding.unsqueeze(1), 0.0);
+  const torch::Tensor alignment = pool_alignment(torch::eye(total).expand({2, total, total}), kStrides);
+  const torch::Tensor directions = torch::randn({2, 60, total});
+  // Exact on any CPU: a zero layer adds +0 to each warped value.
+  EXPECT_TRUE(torch::equal(net(directions, alignment, padding, warped), warped));
+  {
+    torch::NoGradGuard no_grad;
+    net->decoder->layers[2]->as<torch::nn::Linear>()->bias.fill_(0.5);
+  }
+  const torch::Tensor corrected = net(directions, alignment, padding, warped);
+  // A correction of 0.5 on every real frame, none on the padding. Tolerance: (x + 0.5) − x rounds
+  // twice at the values' magnitude.
+  const torch::Tensor real = (corrected - warped).slice(2, 0, 77);
+  EXPECT_LT((real - 0.5).abs().max().item<double>(),
+            test::rounding_bound(warped.abs().max().item<double>() + 0.5, {2}));
+  EXPECT_EQ(corrected[1].slice(1, 77, total).abs().max().item<double>(), 0.0);
+}
+
+TEST(EnhanceNet, AResidualNetworkNeedsTheWarpedDirections) {
+  EnhanceNet net(residual_config());
+  const torch::Tensor alignment = pool_alignment(torch::eye(64).unsqueeze(0), kStrides);
+  EXPECT_THROW(net(torch::randn({1, 60, 64}), alignment, torch::Tensor()), Error);
+  EXPECT_THROW(net(torch::randn({1, 60, 64}), alignment, torch::Tensor(), torch::zeros({1, 60, 32})), Error);
+}
+
 TEST(EnhanceNet, RunsOnCudaAsOnTheCpu) {
   if (!torch::cuda::is_available()) GTEST_SKIP() << "no CUDA device";
   torch::manual_seed(8);

@@ -8,6 +8,7 @@ dancepro_test_suite(train TORCH SOURCES
   batch_prefetcher_test.cpp
   batch_shard_test.cpp
   checkpoint_test.cpp
+  dance_inference_test.cpp
   distributed_training_test.cpp
   enhance_training_test.cpp
   epoch_loop_test.cpp

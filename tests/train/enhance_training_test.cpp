@@ -23,6 +23,20 @@ TEST(EnhanceTraining, OverfitsATinySet) {
   EXPECT_NO_THROW(nn::load_enhance_net(start.run.model(), c10::Device(c10::kCPU)));
 }
 
+// model.residual (ours): the decoder's output corrects the warped amateur; it trains as the
+// authors' network does and its file loads back as residual.
+TEST(EnhanceTraining, TrainsAResidualNetworkAndItsFileSaysSo) {
+  const auto dir = test::output_dir("enhance_residual");
+  EnhanceTrainingConfig config = tiny::enhance_config(tiny::write_cache(dir, 2, 128, 1, 3), 100);
+  config.model.residual = true;
+  const RunStart start = tiny::new_run(enhance_training_schema(config), dir / "run");
+  EXPECT_EQ(train_enhancement(config, start.config_yaml, start.run, false), LoopEnd::Finished);
+  const auto losses = tiny::train_losses(start.run);
+  ASSERT_EQ(losses.size(), 100u);
+  EXPECT_LT(losses.back(), losses.front() / 2.0) << "first " << losses.front() << ", last " << losses.back();
+  EXPECT_TRUE(nn::load_enhance_net(start.run.model(), c10::Device(c10::kCPU)).net->residual());
+}
+
 // Stage 2 of the schedule: after the ground-truth epochs, fine-tuning on the DTW paths of an
 // alignment network, with a stop and a resume inside the fine-tuning.
 TEST(EnhanceTraining, FineTunesOnDtwPathsAndResumesThere) {

@@ -65,6 +65,11 @@ SparseAlignment crop_alignment(const SparseAlignment& alignment, CropWindow wind
 void add_pooled_alignment(const SparseAlignment& alignment, int total_length, int factor,
                           bool identity_padding, std::span<float> out);
 
+// The frames of a T-frame sequence (frame-major, `channels` values a frame) resampled into music
+// time by W at the frame rate: music frame j is Σ_i W[i, j] · x_i — the warp of DESIGN §5.4 before
+// any pooling, which the residual enhancement network adds its correction to. T × channels out.
+std::vector<float> warp_frames(const SparseAlignment& alignment, std::span<const float> frames, int channels);
+
 // The triplet anchors c_t = argmax_j W[t, j] for every row t (the first maximum; 0 for a row
 // without entries), as nn::anchor_indices computes them from the dense matrix.
 std::vector<std::int64_t> anchor_indices(const SparseAlignment& alignment);

@@ -94,6 +94,7 @@ struct BatchRequest {
   int latent_factor = 8;    // DanceEnc's downsampling (nn::EnhanceNet::downsampling())
   // Stage 2 (DESIGN §5.4): the padded frames are matched to themselves instead of to nothing.
   bool identity_padding = false;
+  bool warped_directions = false;  // with enhance: also the amateur warped into music time (model.residual)
   int threads = 1;  // items are filled in on this many threads (a 64 × 3,000 batch is ~250 MB)
 };
 
@@ -118,6 +119,7 @@ struct Batch {
   torch::Tensor professional_directions;  // float [B, 60, T̄], the target
   torch::Tensor bone_lengths;             // float [B, 20]
   torch::Tensor alignment;                // float [B, T̄/F, T̄/F], the pooled W (rows amateur)
+  torch::Tensor warped_directions;        // float [B, 60, T̄]: warp_frames of the cropped W (on request)
 };
 
 // Cuts the batch of `examples` with `windows` (one each) from `set`. `alignments`, when given,

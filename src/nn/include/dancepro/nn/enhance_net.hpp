@@ -2,7 +2,8 @@
 // DanceEnc encodes the amateur bone directions to H [B, 256, T̄/8], the pooled alignment matrix
 // warps H into music time (Z = H · W₃), and the upsampling decoder maps Z back to 60 direction
 // channels at the frame rate. Padded output frames are zeroed; the output is not normalised
-// (the loss compares it with unit vectors, DESIGN §5.6).
+// (the loss compares it with unit vectors, DESIGN §5.6). With model.residual (ours) the decoder's
+// output is a correction added to the amateur directions warped into music time.
 #pragma once
 
 #include <span>
@@ -48,10 +49,13 @@ class EnhanceNetImpl : public torch::nn::Module {
   // directions: amateur bone directions [B, 60, T̄], T̄ a multiple of 8 (downsampling());
   // alignment: the alignment matrix already pooled to latent resolution (pool_alignment with
   // strides()), [B, T̄/8, T̄/8]; padding: bool [B, T̄] (true = padded frame) or undefined.
-  // Returns the enhanced directions [B, 60, T̄], zero on padded frames. Real outputs do not
-  // depend on T̄ when T̄ ≥ 8⌊(T−1)/8⌋ + 121 (DESIGN §5.4).
+  // warped: the residual network's base, the amateur directions warped into music time at the
+  // frame rate (data::warp_frames of the same alignment), [B, 60, T̄]; required when residual(),
+  // ignored otherwise. Returns the enhanced directions [B, 60, T̄], zero on padded frames. Real
+  // outputs do not depend on T̄ when T̄ ≥ 8⌊(T−1)/8⌋ + 121 (DESIGN §5.4).
   torch::Tensor forward(const torch::Tensor& directions, const torch::Tensor& alignment,
-                        const torch::Tensor& padding);
+                        const torch::Tensor& padding, const torch::Tensor& warped = {});
+  bool residual() const { return residual_; }
 
   // DanceEnc's strides, for pool_alignment.
   const std::vector<int>& strides() const { return strides_; }
@@ -68,6 +72,7 @@ class EnhanceNetImpl : public torch::nn::Module {
 
  private:
   std::vector<int> strides_;
+  bool residual_ = false;
 };
 TORCH_MODULE(EnhanceNet);
 

@@ -72,6 +72,8 @@ data:
   max_dances: 0
   # amateur copies per professional dance (0: all, the authors: 4)
   max_copies: 0
+  # also train on every professional dance as its own copy, timed as itself (ours; the authors train on amateur copies only)
+  professional_copies: false
   # validate on at most this many copies, spread evenly (0: all)
   max_val_copies: 0
 optimiser:

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <map>
+#include <numeric>
 
 #include "dancepro/data/amateur_resynthesis.hpp"
 #include "dancepro/data/song_features.hpp"
@@ -88,6 +89,23 @@ DanceSet select_subset(DanceSet set, int max_dances, int max_copies) {
     if (used) out.songs.push_back(std::move(s));
   }
   return out;
+}
+
+void add_professional_copies(DanceSet& set) {
+  for (const AmateurCopy& a : set.amateurs)
+    if (a.copy == 0) throw Error("professional copies: the set already holds " + a.name);
+  for (int p = 0; p < static_cast<int>(set.professionals.size()); ++p) {
+    const ProfessionalDance& pro = set.professionals[p];
+    AmateurCopy copy;
+    copy.name = pro.name + "_0";
+    copy.professional = p;
+    copy.copy = 0;
+    copy.gt_index.resize(static_cast<std::size_t>(pro.frames));
+    std::iota(copy.gt_index.begin(), copy.gt_index.end(), 0.0);
+    copy.directions = pro.directions;
+    copy.root_positions = pro.root_positions;
+    set.amateurs.push_back(std::move(copy));
+  }
 }
 
 }  // namespace dancepro::data

@@ -54,8 +54,9 @@ c10::Device start_training(const ScheduleConfig& schedule, StartReport& report) 
 
 StageData load_stage_data(const DataConfig& config, int threads, StartReport& report, bool with_val) {
   StageData data;
-  data.train = data::prepare_training_set(
-      data::select_subset(data::read_cache(config.train), config.max_dances, config.max_copies), threads);
+  data::DanceSet train = data::select_subset(data::read_cache(config.train), config.max_dances, config.max_copies);
+  if (config.professional_copies) data::add_professional_copies(train);
+  data.train = data::prepare_training_set(std::move(train), threads);
   std::int64_t frames = 0;
   for (int e = 0; e < data.train.size(); ++e) frames += data.train.frames(e);
   report.push_back(formatted("train: %d copies of %zu dances, %lld frames (%s); %s layout", data.train.size(),

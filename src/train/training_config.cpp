@@ -34,6 +34,9 @@ void add_data(io::ConfigSchema& s, DataConfig& c) {
                  "train on at most this many professional dances, spread evenly (0: all)");
   s.emplace_back("data.max_copies", &c.max_copies,
                  "amateur copies per professional dance (0: all, the authors: 4)");
+  s.emplace_back("data.professional_copies", &c.professional_copies,
+                 "also train on every professional dance as its own copy, timed as itself (ours; the "
+                 "authors train on amateur copies only)");
   s.emplace_back("data.max_val_copies", &c.max_val_copies,
                  "validate on at most this many copies, spread evenly (0: all)");
 }

@@ -8,6 +8,7 @@
 #include "amateur_val_set.hpp"
 #include "support/amateur_val.hpp"
 #include "dancepro/data/song_features.hpp"
+#include "dancepro/io/error.hpp"
 #include "dancepro/motion/bvh.hpp"
 #include "dancepro/motion/forward_kinematics.hpp"
 #include "dancepro/motion/motion.hpp"
@@ -89,6 +90,30 @@ TEST(TrainingSet, SubsetSpreadsOverTheSetAndKeepsTheLowestCopies) {
   for (const auto& s : sub.songs) songs.insert(s.song);
   EXPECT_EQ(songs.size(), 3u);  // the unused songs are dropped
   EXPECT_EQ(select_subset(set, 0, 0).amateurs.size(), 24u);
+}
+
+TEST(TrainingSet, ProfessionalCopiesAreTheDancesTimedAsThemselves) {
+  DanceSet set = synthetic::dance_set({100, 130}, 2, 8);
+  add_professional_copies(set);
+  ASSERT_EQ(set.amateurs.size(), 6u);
+  const TrainingSet prepared = prepare_training_set(set, 1);
+  for (int p = 0; p < 2; ++p) {
+    const AmateurCopy& copy = prepared.dances.amateurs[4 + p];
+    const ProfessionalDance& pro = prepared.dances.professionals[p];
+    EXPECT_EQ(copy.name, pro.name + "_0");
+    EXPECT_EQ(copy.professional, p);
+    EXPECT_EQ(copy.copy, 0);
+    EXPECT_EQ(copy.directions, pro.directions);
+    EXPECT_EQ(copy.root_positions, pro.root_positions);
+    // The identity alignment: every music frame matched to its own frame with weight 1.
+    const SparseAlignment& w = prepared.gt_alignment[4 + p];
+    ASSERT_EQ(w.entries.size(), static_cast<std::size_t>(pro.frames));
+    for (const AlignmentEntry& e : w.entries) {
+      EXPECT_EQ(e.row, e.col);
+      EXPECT_EQ(e.weight, 1.0f);
+    }
+  }
+  EXPECT_THROW(add_professional_copies(set), Error);  // once only
 }
 
 }  // namespace

@@ -40,4 +40,9 @@ TrainingSet prepare_training_set(DanceSet dances, int threads = 0);
 // each (0 = all, lowest k first). Songs no kept dance uses are dropped.
 DanceSet select_subset(DanceSet set, int max_dances, int max_copies);
 
+// Adds every professional dance as a copy of itself (k = 0, named <professional>_0, the identity
+// gt_index), after its amateur copies: examples that teach the networks to leave a dance that
+// needs no repair alone — a professional dance with its own song (issue 15; data.professional_copies).
+void add_professional_copies(DanceSet& set);
+
 }  // namespace dancepro::data

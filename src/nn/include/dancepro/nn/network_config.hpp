@@ -103,7 +103,7 @@ struct EnhanceNetConfig {
   bool use_convs = true;
   bool use_transformer = true;
   std::string alignment = "dtw";  // dtw | best_match | none (EnhanceAlignment)
-  // Our departure (DESIGN §9, docs/training.md §5): the decoder predicts a correction added to the
+  // Ours, not the authors' (docs/training.md §5): the decoder predicts a correction added to the
   // amateur directions warped into music time at the frame rate, instead of the whole output. The
   // authors' decoder rebuilds every frame from the 1/8-rate latent, which smooths what it does not
   // need to change (a professional dance with its own song moves PoseError 2.16 by the spatial

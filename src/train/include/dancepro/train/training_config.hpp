@@ -25,6 +25,8 @@ struct DataConfig {
   int bucket_pool = 16;     // bucketed: batches per length-sorted pool
   int max_dances = 0;       // train on at most this many professional dances, spread evenly (0: all)
   int max_copies = 0;       // and at most this many amateur copies of each (0: all)
+  // Ours: also train on each professional dance as its own copy (data::add_professional_copies).
+  bool professional_copies = false;
   int max_val_copies = 0;   // validate on at most this many val copies, spread evenly (0: all)
 };
 

@@ -154,7 +154,9 @@ fi
 
 # Enhancement: the ground-truth stage gets half the training time; if it stops there, its
 # schedule is cut at the epoch it reached (the partial epoch is finished first) and the run
-# resumes into fine-tuning for the rest of the time.
+# resumes into fine-tuning for the rest of the time. The network is the shipped model's recipe
+# (docs/training.md §5): the residual decoder and the professional copies; the ablations below
+# stay the authors' network, as the paper's Table 2 compares them.
 main_enhancement() {
   local run=.device/runs/enhance stage1 limit
   limit=$(left)
@@ -162,7 +164,7 @@ main_enhancement() {
   stage1=$(( limit / 2 ))
   local rc
   train enhance "$run" configs/enhance.yaml "$stage1" finetune.alignment_model="$aligner" \
-    training.validate_every=10 "$@" 2>&1 | tee .device/runs/enhance.log
+    model.residual=true data.professional_copies=true training.validate_every=10 "$@" 2>&1 | tee .device/runs/enhance.log
   rc=${PIPESTATUS[0]}
   (( rc == 0 )) || return "$rc"
   local stop

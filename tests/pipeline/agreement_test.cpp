@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 // The pinned figures and their tolerances (shipped_models_test.cpp). PoseError from the written
 // BVHs differs from the library's by the BVH's 6 printed decimals (≈ 1e−6 units), far inside it.
 constexpr double kTimeError = 20.089, kTimeErrorTolerance = 0.005;
-constexpr double kPoseError = 2.4398, kPoseErrorTolerance = 0.0005;
+constexpr double kPoseError = 2.4121, kPoseErrorTolerance = 0.0005;
 
 std::string eval_command(const std::string& arguments) {
   return quoted(test::tool_path("eval")) + " --manifest " + quoted(test::amateur_val_folder() / "manifest.json") +

@@ -14,6 +14,7 @@
 #include "dancepro/motion/motion.hpp"
 #include "dancepro/pipeline/enhance_outputs.hpp"
 #include "pipeline_fixtures.hpp"
+#include "support/amateur_val.hpp"
 #include "support/test_paths.hpp"
 
 namespace dancepro::pipeline {
@@ -176,8 +177,12 @@ TEST(Enhance, AModelTrainedWithoutDtwIsWarpedByEachMusicFramesBestMatch) {
   EXPECT_TRUE(backwards);
 }
 
+// On an amateur copy (of val dance 0, with that dance's song): the shipped network leaves a
+// professional dance all but untouched (AProfessionalDance… below), so the poses it changes are
+// an amateur's.
 TEST(Enhance, SpatialModeKeepsTheTimingAndChangesThePoses) {
-  const motion::BvhFile& input = val_inputs().bvh;
+  const motion::BvhFile input =
+      motion::read_bvh(test::amateur_val_bvh_dir() / (val_inputs().files.name + "_1.bvh"));
   const EnhanceResult result = run_mode(input, EnhanceMode::Spatial);
   for (std::size_t i = 0; i < result.alignment.size(); ++i) ASSERT_EQ(result.alignment[i], static_cast<double>(i));
   EXPECT_FALSE(result.affinity.defined());
@@ -272,8 +277,9 @@ TEST(Enhance, AModeWhoseNetworkIsNotLoadedIsAnError) {
 // The paper's Fig. 6: a professional dance enhanced with its own song should stay close to itself —
 // measured over the 20 validation dances as the PoseError (DESIGN §6.7 default: root-centred, the 20
 // non-root canonical joints) of the output against the input. The shipped models move them by
-// 2.208 (docs/training.md §5: their output is damped towards an average pose), far from issue 15's
-// aim of ≤ 0.5; this pins the shipped models' value, to be updated with them.
+// 0.826 (docs/training.md §5), all of it the alignment network's path (it strays 4.3 frames from
+// the identity; the enhancement network alone moves them 0.010), still short of issue 15's aim of
+// ≤ 0.5; this pins the shipped models' value, to be updated with them.
 TEST(Enhance, AProfessionalDanceWithItsOwnSongStaysCloseToItself) {
   double sum = 0;
   for (int i = 0; i < 20; ++i) {
@@ -287,7 +293,7 @@ TEST(Enhance, AProfessionalDanceWithItsOwnSongStaysCloseToItself) {
   const double mean = sum / 20;
   RecordProperty("professional_self_pose_error", std::to_string(mean));
   // A DTW path moves with the last bits of the affinity, which differ between CPUs' kernels.
-  EXPECT_NEAR(mean, 2.2079, 0.01);
+  EXPECT_NEAR(mean, 0.8262, 0.01);
 }
 
 TEST(Enhance, TheDefaultOutputIsBesideTheInputAndNeverTheInput) {

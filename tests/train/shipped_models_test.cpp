@@ -66,7 +66,7 @@ TEST(ShippedModels, ThePipelineBeatsTheUntouchedPose) {
   // · ε ≈ 6e-5 of its size, so PoseError (≈ 2.4) by ≲ 1.5e-4; a DTW flip as above changes one
   // music frame's warp of one copy, i.e. the mean by ≲ (a frame's error, < 10) / (80 L ≈ 45,000)
   // ≈ 2e-4 per flipped frame. 0.0005 holds one flip on top of the rounding.
-  EXPECT_NEAR(pose_error, 2.4398, 0.0005);
+  EXPECT_NEAR(pose_error, 2.4121, 0.0005);
   EXPECT_LT(pose_error, input_pose_error(p.val) - 0.5);
 }
 

@@ -41,7 +41,7 @@ TrainingSet prepare_training_set(DanceSet dances, int threads = 0);
 DanceSet select_subset(DanceSet set, int max_dances, int max_copies);
 
 // Adds every professional dance as a copy of itself (k = 0, named <professional>_0, the identity
-// gt_index), after its amateur copies: examples that teach the networks to leave a dance that
+// gt_index), after all the amateur copies: examples that teach the networks to leave a dance that
 // needs no repair alone — a professional dance with its own song (issue 15; data.professional_copies).
 void add_professional_copies(DanceSet& set);
 

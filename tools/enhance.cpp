@@ -16,6 +16,7 @@
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/progress.hpp"
 #include "dancepro/io/tool.hpp"
+#include "dancepro/motion/joint_map.hpp"
 #include "dancepro/nn/device.hpp"
 #include "dancepro/pipeline/affinity_plot.hpp"
 #include "dancepro/pipeline/enhance.hpp"
@@ -42,8 +43,8 @@ resampled to the networks' 60 fps and written back at its own rate.
 Modes: full (timing and amplitude), align (timing only: the input's poses retimed to the song),
 spatial (amplitude only, the input's timing).
 
-Skeletons: --skeleton auto picks the preset that finds most of the canonical joints (aistpp, cmu,
-collar19, h36m, mixamo, smpl24; configs/skeletons/); tips that are only End Sites, and a missing toe,
+Skeletons: --skeleton auto picks the preset that finds most of the canonical joints (PRESETS;
+configs/skeletons/); tips that are only End Sites, and a missing toe,
 hand tip, spine or neck joint, are supplied and reported (docs/skeletons.md). Z-up files and any units
 work: --up and --units override what is detected.
 
@@ -123,7 +124,9 @@ int enhance_many(const Request& r, const Enhancer& enhancer, const ReportContext
 int main(int argc, char** argv) {
   CLI::App app{"Enhance a dance: align it to its music and restore the amplitude of its movement with the "
                "learned networks (Zhou et al., CVM 2023), written on the dancer's own skeleton."};
-  app.footer(kFooter);
+  std::string footer = kFooter;
+  footer.replace(footer.find("PRESETS"), 7, dancepro::motion::joint_map_preset_list());
+  app.footer(footer);
   Request r;
   app.add_option("--dance", r.dance, "the dance (BVH)")->check(CLI::ExistingFile);
   app.add_option("--music", r.music, "its song (WAV, FLAC, Ogg, MP3)")->check(CLI::ExistingFile);

@@ -21,6 +21,7 @@
 #include "dancepro/io/atomic_file.hpp"
 #include "dancepro/io/error.hpp"
 #include "dancepro/io/tool.hpp"
+#include "dancepro/motion/joint_map.hpp"
 #ifdef DANCEPRO_TOOL_WITH_TORCH
 #include "dancepro/nn/device.hpp"
 #include "dancepro/pipeline/enhance.hpp"
@@ -147,7 +148,7 @@ int main(int argc, char** argv) {
       ->transform(CLI::CheckedTransformer(std::map<std::string, BeatAlignVariant>{
           {"bailando", BeatAlignVariant::Bailando}, {"aist", BeatAlignVariant::Aist}}));
   app.add_option("--joint-map", joint_map,
-                 "joint map of the dances' skeleton: a preset (aistpp, cmu, mixamo, smpl24) or a YAML "
+                 "joint map of the dances' skeleton: a preset (" + dancepro::motion::joint_map_preset_list() + ") or a YAML "
                  "file (default: the first preset that fits)");
   app.add_option("--fid-g-joints", smpl_roles_path,
                  "YAML map of the 24 SMPL joints to canonical roles (default: "

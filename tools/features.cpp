@@ -237,7 +237,7 @@ int main(int argc, char** argv) {
   CLI::Option* dance_option = app.add_option("--dance", dance.bvh, "the dance (BVH)");
   music_option->excludes(dance_option);
   app.add_option("--skeleton", dance.skeleton,
-                 "--dance: joint map preset (aistpp, cmu, mixamo, smpl24), MAP.yaml, or auto")
+                 "--dance: joint map preset (" + motion::joint_map_preset_list() + "), MAP.yaml, or auto")
       ->capture_default_str();
   app.add_option("--preset", music.preset, "exact | official | a preset YAML file")
       ->capture_default_str();

@@ -187,15 +187,6 @@ void print_skeleton(const SkeletonView& view, const dancepro::motion::Skeleton& 
   }
 }
 
-std::string preset_list() {
-  std::string names;
-  for (const auto& preset : dancepro::motion::joint_map_presets()) {
-    if (!names.empty()) names += ", ";
-    names += preset;
-  }
-  return names;
-}
-
 // The joint tree is drawn by indenting names two spaces per level, in a column as wide as the
 // widest name. Both are capped, so that the output stays linear in the file's size: a
 // 100,000-level chain once took 55 s and ~20 GB (each line padded to 200,000 columns). Deeper
@@ -250,7 +241,7 @@ int main(int argc, char** argv) {
   app.add_option("FILE", input, "BVH file");
   app.add_flag("--json", json, "print the summary as JSON");
   app.add_option("--skeleton", skeleton_arg,
-                 "joint map to apply: a preset (" + preset_list() + "), a YAML map, or auto");
+                 "joint map to apply: a preset (" + dancepro::motion::joint_map_preset_list() + "), a YAML map, or auto");
   app.add_option("--rewrite", rewrite, "write the file back with dancepro's writer (atomically)");
   app.add_option("--decimals", decimals, "digits after the point for --rewrite's MOTION values, or -1 "
                                          "for the shortest text that reads back exactly")

@@ -107,12 +107,6 @@ int write_page(const Request& r) {
   return 0;
 }
 
-std::string preset_list() {
-  std::string names;
-  for (const auto& preset : motion::joint_map_presets()) names += (names.empty() ? "" : ", ") + preset;
-  return names;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -132,7 +126,7 @@ int main(int argc, char** argv) {
                  "offsets, summary, worst passages, per-limb amplitude bars");
   app.add_option("--skeleton", r.skeleton,
                  "the joint map that colours the limbs and finds the feet and spine for --up auto: a "
-                 "preset (" + preset_list() + "), a MAP.yaml, or auto (the preset that finds the most roles; "
+                 "preset (" + motion::joint_map_preset_list() + "), a MAP.yaml, or auto (the preset that finds the most roles; "
                  "a skeleton none fits is drawn in one colour)")
       ->capture_default_str();
   app.add_option("--up", r.up,

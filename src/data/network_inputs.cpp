@@ -4,6 +4,7 @@
 
 #include "dancepro/io/error.hpp"
 #include "dancepro/motion/bone_directions.hpp"
+#include "dancepro/motion/forward_kinematics.hpp"
 #include "dancepro/motion/motion_features.hpp"
 
 namespace dancepro::data {
@@ -14,9 +15,14 @@ DanceArrays dance_arrays(const motion::Motion& motion, const motion::CanonicalJo
   d.directions.reserve(static_cast<std::size_t>(motion.frames) * kDirectionChannels);
   for (const auto& v : motion::bone_directions(motion, canonical))
     d.directions.insert(d.directions.end(), {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())});
+  // The root track is the hips' world position: the file's root track where the hips are its
+  // root (AIST++), wherever FK puts them below a reference root.
   d.root_positions.reserve(static_cast<std::size_t>(motion.frames) * 3);
-  for (const auto& r : motion.root_positions)
+  const std::vector<Eigen::Vector3d> global = motion::global_positions(motion);
+  for (int t = 0; t < motion.frames; ++t) {
+    const Eigen::Vector3d& r = global[motion.index(t, canonical[0])];
     d.root_positions.insert(d.root_positions.end(), {static_cast<float>(r.x()), static_cast<float>(r.y()), static_cast<float>(r.z())});
+  }
   const motion::BoneLengths lengths = motion::canonical_bone_lengths(motion.skeleton, canonical);
   for (int b = 0; b < kBoneCount; ++b) d.bone_lengths[b] = static_cast<float>(lengths[b + 1]);
   return d;

@@ -58,12 +58,9 @@ std::pair<JointMap, JointMapMatch> choose_map(const Skeleton& skeleton, const Ri
     return {std::move(map), std::move(match)};
   }
   if (auto best = best_joint_map(skeleton)) return std::move(*best);
-  throw Error(source, "no skeleton preset (" + [] {
-    std::string names;
-    for (const auto& p : joint_map_presets()) names += (names.empty() ? "" : ", ") + p;
-    return names;
-  }() + ") finds the canonical joints of this skeleton; write a joint map for it (docs/skeletons.md) "
-        "and pass it with --skeleton MAP.yaml");
+  throw Error(source, "no skeleton preset (" + joint_map_preset_list() +
+                          ") finds the canonical joints of this skeleton; write a joint map for it (docs/skeletons.md) "
+                          "and pass it with --skeleton MAP.yaml");
 }
 
 Roles find_roles(const Skeleton& skeleton, const JointMap& map, const JointMapMatch& match,
@@ -86,7 +83,7 @@ Roles find_roles(const Skeleton& skeleton, const JointMap& map, const JointMapMa
   for (int c = 0; c < kCanonicalJointCount; ++c) {
     const int parent = kCanonicalParents[c];
     if (is_tip_role(c) && roles.joint[c] < 0 && roles.end_site_of[c] < 0 && roles.joint[parent] >= 0 &&
-        skeleton.end_site(roles.joint[parent]))
+        skeleton.tip_end_site(roles.joint[parent]))
       roles.end_site_of[c] = roles.joint[parent];
   }
   std::vector<int> missing;
@@ -245,6 +242,16 @@ CanonicalRig make_rig(const Skeleton& skeleton, const RigOptions& options, const
       throw Error(source, "canonical role '" + std::string(kCanonicalRoles[c]) + "' does not descend from role '" +
                               std::string(kCanonicalRoles[kCanonicalParents[c]]) + "' (joint map " + map.source + ")");
   }
+  // And have length, else it has no direction: a map that puts two roles at one place.
+  const BoneLengths lengths = canonical_bone_lengths(s, rig.canonical);
+  for (int c = 1; c < kCanonicalJointCount; ++c) {
+    if (lengths[c] > 0) continue;
+    const int parent = kCanonicalParents[c];
+    throw Error(source, "canonical bone " + std::string(kCanonicalRoles[parent]) + " → " + std::string(kCanonicalRoles[c]) +
+                            " (" + s.names[rig.canonical[parent]] + " → " + s.names[rig.canonical[c]] +
+                            ") has no length in the rest pose (joint map " + map.source +
+                            "); map one of them to another joint (docs/skeletons.md)");
+  }
   return rig;
 }
 
@@ -304,10 +311,29 @@ Motion to_rig_motion(const CanonicalRig& rig, const Motion& file_motion) {
   const int n = rig.skeleton.joint_count();
   out.rotations.resize(static_cast<std::size_t>(out.frames) * n);
   out.root_positions.resize(static_cast<std::size_t>(out.frames));
+  // Each rig joint carries a share of one file joint's bone (its translation): a file joint its
+  // own, a synthesised middle and the joint below it the parts make_rig cut that bone into; the
+  // added tips (carried −1) their rig offsets.
+  std::vector<int> carried(rig.file_joint);
+  std::vector<double> share(static_cast<std::size_t>(n), 1.0);
+  for (const int middle : rig.pass_through) {
+    for (int j = 0; j < n; ++j) {
+      if (rig.skeleton.parents[j] != middle) continue;
+      const double above = rig.skeleton.offsets[middle].norm(), below = rig.skeleton.offsets[j].norm();
+      carried[middle] = rig.file_joint[j];
+      share[middle] = above + below > 0 ? above / (above + below) : 0.5;
+      share[j] = 1 - share[middle];
+    }
+  }
+  if (!file_motion.translations.empty()) out.translations.resize(out.rotations.size());
   for (int t = 0; t < out.frames; ++t) {
     for (int j = 0; j < n; ++j) {
       const int f = rig.file_joint[j];
       out.rotation(t, j) = f < 0 ? Eigen::Quaterniond::Identity() : file_motion.rotation(t, f);
+    }
+    for (int j = 0; !out.translations.empty() && j < n; ++j) {
+      const int f = carried[j];
+      out.translations[out.index(t, j)] = f < 0 ? rig.skeleton.offsets[j] : share[j] * file_motion.offsets(t)[f];
     }
     // The root is joint 0 of both (nothing is inserted above it): turning it turns the world.
     out.rotation(t, 0) = rig.to_y_up * out.rotation(t, 0);
@@ -344,11 +370,20 @@ Motion from_rig_motion(const CanonicalRig& rig, const Motion& rig_motion) {
   out.frames = rig_motion.frames;
   out.rotations.resize(static_cast<std::size_t>(out.frames) * rig.file_joint_count);
   out.root_positions.resize(static_cast<std::size_t>(out.frames));
+  if (!rig_motion.translations.empty()) out.translations.resize(out.rotations.size());
   const Eigen::Quaterniond to_file = rig.to_y_up.conjugate();
   for (int t = 0; t < out.frames; ++t) {
     for (int j = 0; j < rig.skeleton.joint_count(); ++j) {
       const int f = rig.file_joint[j];
-      if (f >= 0) out.rotation(t, f) = rig_motion.rotation(t, j);
+      if (f < 0) continue;
+      out.rotation(t, f) = rig_motion.rotation(t, j);
+      if (out.translations.empty()) continue;
+      // As for the offsets above: a joint below a synthesised middle has its whole bone back.
+      Eigen::Vector3d translation = rig_motion.offsets(t)[j];
+      for (int parent = rig.skeleton.parents[j]; parent >= 0 && rig.file_joint[parent] < 0;
+           parent = rig.skeleton.parents[parent])
+        translation += rig_motion.offsets(t)[parent];
+      out.translations[out.index(t, f)] = translation;
     }
     out.rotation(t, 0) = to_file * out.rotation(t, 0);
     out.root_positions[t] = to_file * rig_motion.root_positions[t];

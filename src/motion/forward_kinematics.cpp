@@ -24,6 +24,48 @@ class FrameStorage {
   std::vector<T> heap_;
 };
 
+// One frame's FK with the given bones (offsets of the skeleton, or of a motion's frame).
+void normalised_frame(std::span<const int> parents, std::span<const Eigen::Vector3d> offsets,
+                      std::span<const Eigen::Quaterniond> local, const Eigen::Vector3d& root_position,
+                      std::span<Eigen::Vector3d> positions, std::span<Eigen::Quaterniond> global) {
+  const int n = static_cast<int>(parents.size());
+  assert(local.size() == parents.size() && positions.size() == local.size() && offsets.size() == local.size());
+  assert(global.empty() || global.size() == local.size());
+  FrameStorage<Eigen::Quaterniond> storage(global.empty() ? n : 0);
+  Eigen::Quaterniond* g = global.empty() ? storage.data() : global.data();
+  for (int j = 0; j < n; ++j) {
+    const int parent = parents[j];
+    const Eigen::Quaterniond r = local[j].normalized();
+    if (parent < 0) {
+      g[j] = r;
+      positions[j] = root_position;
+    } else {
+      g[j] = g[parent] * r;
+      positions[j] = positions[parent] + g[parent] * offsets[j];
+    }
+  }
+}
+
+void as_stored_frame(std::span<const int> parents, std::span<const Eigen::Vector3d> offsets,
+                     std::span<const Eigen::Quaterniond> local, const Eigen::Vector3d& root_position,
+                     std::span<Eigen::Vector3d> positions) {
+  const int n = static_cast<int>(parents.size());
+  assert(local.size() == parents.size() && positions.size() == local.size() && offsets.size() == local.size());
+  FrameStorage<Eigen::Matrix3d> storage(n);
+  Eigen::Matrix3d* g = storage.data();
+  for (int j = 0; j < n; ++j) {
+    const int parent = parents[j];
+    const Eigen::Matrix3d r = matrix_as_stored(local[j]);
+    if (parent < 0) {
+      g[j] = r;
+      positions[j] = root_position;
+    } else {
+      g[j].noalias() = g[parent] * r;
+      positions[j] = positions[parent] + g[parent] * offsets[j];
+    }
+  }
+}
+
 // All frames of `motion` into frames × joints positions; `root` gives p_0 of frame t.
 template <typename Root>
 std::vector<Eigen::Vector3d> positions_of(const Motion& motion, QuaternionMatrix conversion,
@@ -33,9 +75,9 @@ std::vector<Eigen::Vector3d> positions_of(const Motion& motion, QuaternionMatrix
   for (int t = 0; t < motion.frames; ++t) {
     const std::span<Eigen::Vector3d> out(positions.data() + t * joints, joints);
     if (conversion == QuaternionMatrix::Normalised) {
-      forward_kinematics(motion.skeleton, motion.frame(t), root(t), out);
+      normalised_frame(motion.skeleton.parents, motion.offsets(t), motion.frame(t), root(t), out, {});
     } else {
-      forward_kinematics_as_stored(motion.skeleton, motion.frame(t), root(t), out);
+      as_stored_frame(motion.skeleton.parents, motion.offsets(t), motion.frame(t), root(t), out);
     }
   }
   return positions;
@@ -46,43 +88,20 @@ std::vector<Eigen::Vector3d> positions_of(const Motion& motion, QuaternionMatrix
 void forward_kinematics(const Skeleton& skeleton, std::span<const Eigen::Quaterniond> local,
                         const Eigen::Vector3d& root_position, std::span<Eigen::Vector3d> positions,
                         std::span<Eigen::Quaterniond> global) {
-  const int n = skeleton.joint_count();
-  assert(local.size() == static_cast<std::size_t>(n) && positions.size() == local.size());
-  assert(global.empty() || global.size() == local.size());
-  FrameStorage<Eigen::Quaterniond> storage(global.empty() ? n : 0);
-  Eigen::Quaterniond* g = global.empty() ? storage.data() : global.data();
-  for (int j = 0; j < n; ++j) {
-    const int parent = skeleton.parents[j];
-    const Eigen::Quaterniond r = local[j].normalized();
-    if (parent < 0) {
-      g[j] = r;
-      positions[j] = root_position;
-    } else {
-      g[j] = g[parent] * r;
-      positions[j] = positions[parent] + g[parent] * skeleton.offsets[j];
-    }
-  }
+  normalised_frame(skeleton.parents, skeleton.offsets, local, root_position, positions, global);
+}
+
+void forward_kinematics(const Motion& motion, int t, std::span<Eigen::Vector3d> positions,
+                        std::span<Eigen::Quaterniond> global) {
+  normalised_frame(motion.skeleton.parents, motion.offsets(t), motion.frame(t), motion.root_positions[t], positions,
+                   global);
 }
 
 void forward_kinematics_as_stored(const Skeleton& skeleton,
                                   std::span<const Eigen::Quaterniond> local,
                                   const Eigen::Vector3d& root_position,
                                   std::span<Eigen::Vector3d> positions) {
-  const int n = skeleton.joint_count();
-  assert(local.size() == static_cast<std::size_t>(n) && positions.size() == local.size());
-  FrameStorage<Eigen::Matrix3d> storage(n);
-  Eigen::Matrix3d* g = storage.data();
-  for (int j = 0; j < n; ++j) {
-    const int parent = skeleton.parents[j];
-    const Eigen::Matrix3d r = matrix_as_stored(local[j]);
-    if (parent < 0) {
-      g[j] = r;
-      positions[j] = root_position;
-    } else {
-      g[j].noalias() = g[parent] * r;
-      positions[j] = positions[parent] + g[parent] * skeleton.offsets[j];
-    }
-  }
+  as_stored_frame(skeleton.parents, skeleton.offsets, local, root_position, positions);
 }
 
 std::vector<Eigen::Vector3d> global_positions(const Motion& motion, QuaternionMatrix conversion) {

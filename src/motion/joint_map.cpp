@@ -103,7 +103,7 @@ int find_joint(const JointMap& map, const Skeleton& skeleton, int role) {
 
 int find_end_site(const JointMap& map, const Skeleton& skeleton, int role) {
   return find_named(map, skeleton, map.end_site_candidates[role],
-                    [&](int j) { return skeleton.end_site(j).has_value(); });
+                    [&](int j) { return skeleton.tip_end_site(j).has_value(); });
 }
 
 std::string joined(const std::vector<std::string>& names) {
@@ -168,15 +168,19 @@ std::vector<std::string> joint_map_presets() {
   return names;
 }
 
+std::string joint_map_preset_list() {
+  std::string list;
+  for (const std::string& name : joint_map_presets()) list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
 JointMap load_joint_map(std::string_view preset_or_path) {
   const std::filesystem::path given(preset_or_path);
   if (given.has_extension() || given.has_parent_path()) return read_joint_map(given);
   const auto preset = joint_map_preset_dir() / (std::string(preset_or_path) + ".yaml");
   if (!std::filesystem::exists(preset)) {
-    std::string known;
-    for (const auto& name : joint_map_presets()) known += (known.empty() ? "" : ", ") + name;
     throw Error("no joint map preset '" + std::string(preset_or_path) + "' in " +
-                joint_map_preset_dir().string() + " (presets: " + known + ")");
+                joint_map_preset_dir().string() + " (presets: " + joint_map_preset_list() + ")");
   }
   return read_joint_map(preset);
 }

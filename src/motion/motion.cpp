@@ -61,6 +61,9 @@ Motion motion_from_bvh(const BvhFile& bvh) {
   const std::vector<JointChannels> layout = channel_layout(bvh);
   motion.rotations.resize(static_cast<std::size_t>(motion.frames) * joints);
   motion.root_positions.resize(static_cast<std::size_t>(motion.frames));
+  const bool translated = std::any_of(layout.begin() + 1, layout.end(),
+                                      [](const JointChannels& joint) { return !joint.position_axes.empty(); });
+  if (translated) motion.translations.resize(motion.rotations.size());
   const auto width = static_cast<std::size_t>(bvh.channel_count());
   for (int t = 0; t < motion.frames; ++t) {
     const double* row = bvh.values.data() + static_cast<std::size_t>(t) * width;
@@ -73,11 +76,17 @@ Motion motion_from_bvh(const BvhFile& bvh) {
       }
       motion.rotation(t, j) = q;
     }
-    Eigen::Vector3d root = motion.skeleton.offsets[0];
-    for (std::size_t c = 0; c < layout[0].position_axes.size(); ++c) {
-      root[layout[0].position_axes[c]] = row[layout[0].position_columns[c]];
+    const auto position = [&](int j) {
+      Eigen::Vector3d p = motion.skeleton.offsets[j];
+      for (std::size_t c = 0; c < layout[j].position_axes.size(); ++c)
+        p[layout[j].position_axes[c]] = row[layout[j].position_columns[c]];
+      return p;
+    };
+    motion.root_positions[t] = position(0);
+    if (translated) {
+      motion.translations[motion.index(t, 0)] = motion.skeleton.offsets[0];
+      for (int j = 1; j < joints; ++j) motion.translations[motion.index(t, j)] = position(j);
     }
-    motion.root_positions[t] = root;
   }
   return motion;
 }
@@ -124,7 +133,9 @@ BvhFile bvh_from_motion(const Motion& motion, const BvhFile& layout) {
           row[joint.rotation_columns[c]] = angles[static_cast<int>(c)] / kRadiansPerDegree;
         }
       }
-      const Eigen::Vector3d& position = j == 0 ? motion.root_positions[t] : layout.joints[j].offset;
+      const Eigen::Vector3d& position = j == 0                        ? motion.root_positions[t]
+                                        : motion.translations.empty() ? layout.joints[j].offset
+                                                                      : motion.translations[motion.index(t, j)];
       for (std::size_t c = 0; c < joint.position_axes.size(); ++c) {
         row[joint.position_columns[c]] = position[joint.position_axes[c]];
       }

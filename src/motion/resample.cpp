@@ -1,4 +1,4 @@
-// Frame-rate conversion and retiming: slerp along the shorter arc, root linear.
+// Frame-rate conversion and retiming: slerp along the shorter arc, root and translations linear.
 #include "dancepro/motion/resample.hpp"
 
 #include <algorithm>
@@ -17,6 +17,7 @@ Motion retime(const Motion& motion, std::span<const double> source_frames) {
   out.frames = static_cast<int>(source_frames.size());
   out.rotations.resize(source_frames.size() * static_cast<std::size_t>(motion.joint_count()));
   out.root_positions.resize(source_frames.size());
+  if (!motion.translations.empty()) out.translations.resize(out.rotations.size());
   const double last = motion.frames - 1;
   for (int i = 0; i < out.frames; ++i) {
     if (!std::isfinite(source_frames[i])) throw Error("retime: source frame " + std::to_string(i) + " is not finite");
@@ -29,6 +30,8 @@ Motion retime(const Motion& motion, std::span<const double> source_frames) {
     if (w < 1e-9 || a == b) {
       std::copy_n(motion.frame(a).begin(), motion.joint_count(), out.frame(i).begin());
       out.root_positions[i] = motion.root_positions[a];
+      if (!motion.translations.empty())
+        std::copy_n(motion.offsets(a).begin(), motion.joint_count(), out.translations.begin() + out.index(i, 0));
       continue;
     }
     for (int j = 0; j < motion.joint_count(); ++j) {
@@ -36,6 +39,10 @@ Motion retime(const Motion& motion, std::span<const double> source_frames) {
       out.rotation(i, j) = motion.rotation(a, j).slerp(w, motion.rotation(b, j)).normalized();
     }
     out.root_positions[i] = (1 - w) * motion.root_positions[a] + w * motion.root_positions[b];
+    if (!out.translations.empty()) {
+      for (int j = 0; j < motion.joint_count(); ++j)
+        out.translations[out.index(i, j)] = (1 - w) * motion.offsets(a)[j] + w * motion.offsets(b)[j];
+    }
   }
   return out;
 }

@@ -101,9 +101,9 @@ struct Scratch {
   std::vector<Eigen::Vector3d> from_joint, to_target;  // the aims of one joint
 };
 
-// One frame: `reference` and `out` are joint_count() local rotations, `targets` the 21 canonical
-// target positions relative to the hips.
-void solve_frame(const Skeleton& skeleton, const Plan& plan,
+// One frame: `reference` and `out` are joint_count() local rotations, `offsets` the frame's bones
+// (Motion::offsets), `targets` the 21 canonical target positions relative to the hips.
+void solve_frame(const Skeleton& skeleton, std::span<const Eigen::Vector3d> offsets, const Plan& plan,
                  std::span<const Eigen::Quaterniond> reference,
                  std::span<const Eigen::Vector3d> targets, std::span<Eigen::Quaterniond> out,
                  Scratch& scratch) {
@@ -114,7 +114,7 @@ void solve_frame(const Skeleton& skeleton, const Plan& plan,
         parent < 0 ? Eigen::Quaterniond::Identity() : global[parent];
     position[j] = parent < 0
                       ? Eigen::Vector3d::Zero()
-                      : Eigen::Vector3d(position[parent] + parent_global * skeleton.offsets[j]);
+                      : Eigen::Vector3d(position[parent] + parent_global * offsets[j]);
     Eigen::Quaterniond g = parent_global * reference[j].normalized();
     if (!plan.aims[j].empty()) {
       // Targets are relative to the hips, wherever this frame's FK put them.
@@ -125,7 +125,7 @@ void solve_frame(const Skeleton& skeleton, const Plan& plan,
         Eigen::Vector3d reach = Eigen::Vector3d::Zero();
         Eigen::Quaterniond along = g;
         for (std::size_t i = 0; i < chain.path.size(); ++i) {
-          reach += along * skeleton.offsets[chain.path[i]];
+          reach += along * offsets[chain.path[i]];
           if (i + 1 < chain.path.size()) along = along * reference[chain.path[i]].normalized();
         }
         const Eigen::Vector3d wanted = hips + targets[chain.role] - position[j];
@@ -166,7 +166,7 @@ Motion rotations_from_positions(const Motion& reference, const CanonicalJoints& 
     const Eigen::Vector3d* p =
         canonical_positions.data() + static_cast<std::size_t>(t) * kCanonicalJointCount;
     for (int c = 0; c < kCanonicalJointCount; ++c) targets[c] = p[c] - p[0];
-    solve_frame(reference.skeleton, plan, reference.frame(t), targets, out.frame(t), scratch);
+    solve_frame(reference.skeleton, reference.offsets(t), plan, reference.frame(t), targets, out.frame(t), scratch);
   }
   return out;
 }

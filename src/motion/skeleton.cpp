@@ -18,6 +18,11 @@ std::optional<Eigen::Vector3d> Skeleton::end_site(int j) const {
   return end_sites[static_cast<std::size_t>(j)];
 }
 
+std::optional<Eigen::Vector3d> Skeleton::tip_end_site(int j) const {
+  const std::optional<Eigen::Vector3d> site = end_site(j);
+  return site && site->squaredNorm() > 0 ? site : std::nullopt;
+}
+
 Skeleton skeleton_from_bvh(const BvhFile& bvh) {
   if (bvh.joints.empty()) throw Error("the BVH hierarchy has no joint");
   const auto roots = std::count_if(bvh.joints.begin(), bvh.joints.end(),

@@ -42,8 +42,7 @@ DancePoints dance_points(const motion::BvhFile& bvh, const std::string& source) 
   for (int t = 0; t < motion.frames; ++t) {
     const std::span<Eigen::Vector3d> frame(points.positions.data() + static_cast<std::size_t>(t) * count,
                                            static_cast<std::size_t>(count));
-    motion::forward_kinematics(motion.skeleton, motion.frame(t), motion.root_positions[static_cast<std::size_t>(t)],
-                               frame.first(static_cast<std::size_t>(joints)), global);
+    motion::forward_kinematics(motion, t, frame.first(static_cast<std::size_t>(joints)), global);
     for (std::size_t k = 0; k < tip_joints.size(); ++k) {
       const auto j = static_cast<std::size_t>(tip_joints[k]);
       frame[static_cast<std::size_t>(joints) + k] = frame[j] + global[j] * *bvh.joints[j].end_site;

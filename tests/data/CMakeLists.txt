@@ -10,6 +10,7 @@ dancepro_test_suite(data TORCH USES eval SOURCES
   batch_test.cpp
   cache_test.cpp
   dance_set_test.cpp
+  network_inputs_test.cpp
   song_features_test.cpp
   octahedral_test.cpp
   synthetic_dances.cpp

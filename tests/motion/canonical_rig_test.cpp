@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "dancepro/io/error.hpp"
 #include "dancepro/motion/bone_directions.hpp"
@@ -12,6 +14,7 @@
 #include "dancepro/motion/joint_map.hpp"
 #include "dancepro/motion/rotations_from_directions.hpp"
 #include "support/dancer_files.hpp"
+#include "support/test_paths.hpp"
 
 namespace dancepro::motion {
 namespace {
@@ -170,6 +173,77 @@ TEST(CanonicalRig, ASkeletonWithoutHandsNamesTheMissingRolesAndTheWayToAMap) {
     EXPECT_EQ(e.file(), "handless.bvh");
     EXPECT_NE(e.message().find("left_fore_arm"), std::string::npos) << e.message();
     EXPECT_NE(e.message().find("docs/skeletons.md"), std::string::npos) << e.message();
+  }
+}
+
+TEST(CanonicalRig, AReferenceRootAboveTheHipsAndKeyedPositionsMoveTheDancerAsTheOriginal) {
+  const BvhFile file = test::with_reference_root(test::rest_along_x(aistpp()), "Reference");
+  const CanonicalRig rig = rig_of(file);
+  EXPECT_EQ(rig.map_name, "aistpp");
+  EXPECT_EQ(rig.skeleton.names[rig.canonical[0]], "Hips");
+  // Every role is where the original's is in every frame: the track is the hips' position
+  // channels, not their OFFSET, and the rest pose with bones along x changes no position (float64
+  // round-off of two Euler round trips over a chain of a dozen rotations, × ~20 units).
+  const Motion file_motion = motion_from_bvh(file), original = motion_from_bvh(aistpp());
+  const std::vector<Eigen::Vector3d> here = select_canonical(
+      global_positions(to_rig_motion(rig, file_motion)), rig.skeleton.joint_count(), rig.canonical);
+  EXPECT_LT(largest_difference(here, select_canonical(global_positions(original), original.joint_count(),
+                                                      kAistppCanonicalJoints)),
+            1e-9);
+  // Back to the file: the same translations.
+  const Motion back = from_rig_motion(rig, to_rig_motion(rig, file_motion));
+  ASSERT_EQ(back.translations.size(), file_motion.translations.size());
+  for (std::size_t i = 0; i < back.translations.size(); ++i)
+    ASSERT_LT((back.translations[i] - file_motion.translations[i]).norm(), 1e-12) << i;
+}
+
+TEST(CanonicalRig, ZeroLengthEndSitesPointNowhereSoTheHandTipsAreSynthesised) {
+  const CanonicalRig rig = rig_of(test::humanoid_suffixed(aistpp()));
+  EXPECT_EQ(rig.map_name, "humanoid");
+  EXPECT_EQ(rig.skeleton.names[rig.canonical[0]], "Hips");
+  EXPECT_EQ(rig.skeleton.names[rig.canonical[canonical_role_index("spine1")]], "Chest");
+  EXPECT_EQ(source_of(rig, "left_hand_index"), RoleSource::Synthesised);
+  EXPECT_EQ(source_of(rig, "right_hand_index"), RoleSource::Synthesised);
+  EXPECT_EQ(source_of(rig, "head"), RoleSource::Joint);
+}
+
+TEST(CanonicalRig, ASynthesisedMiddleCarriesItsShareOfAKeyedBone) {
+  const BvhFile file = test::with_reference_root(test::one_spine(aistpp()), "Reference");
+  const CanonicalRig rig = rig_of(file);
+  ASSERT_EQ(rig.pass_through.size(), 1u);
+  Motion file_motion = motion_from_bvh(file);
+  // Spine's keyed bone stretches over the dance: the inserted joint and Spine share it.
+  const int spine = file_motion.skeleton.find("Spine");
+  for (int t = 0; t < file_motion.frames; ++t)
+    file_motion.translations[file_motion.index(t, spine)] *= 1 + 0.1 * std::sin(0.1 * t);
+  const Motion rig_motion = to_rig_motion(rig, file_motion);
+  EXPECT_LT(largest_difference(file_positions(rig, rig_motion), global_positions(file_motion)), 1e-9);
+  const Motion back = from_rig_motion(rig, rig_motion);
+  for (std::size_t i = 0; i < back.translations.size(); ++i)
+    ASSERT_LT((back.translations[i] - file_motion.translations[i]).norm(), 1e-12) << i;
+}
+
+TEST(CanonicalRig, ACanonicalBoneWithoutLengthNamesItsJoints) {
+  // AIST++'s LHipJoint sits on the hips (zero length): a map that makes it the hip joint.
+  const std::filesystem::path map = test::output_dir("zero_bone_map") / "map.yaml";
+  std::string text = "joints:\n";
+  for (const auto& [role, joint] : std::vector<std::pair<std::string, std::string>>{
+           {"hips", "Hips"}, {"left_up_leg", "LHipJoint"}, {"left_leg", "LeftLeg"}, {"left_foot", "LeftFoot"},
+           {"left_toe", "LeftToeBase"}, {"right_up_leg", "RightUpLeg"}, {"right_leg", "RightLeg"},
+           {"right_foot", "RightFoot"}, {"right_toe", "RightToeBase"}, {"spine", "Spine"}, {"spine1", "Spine1"},
+           {"neck", "Neck1"}, {"head", "Head"}, {"left_arm", "LeftArm"}, {"left_fore_arm", "LeftForeArm"},
+           {"left_hand", "LeftHand"}, {"left_hand_index", "LeftHandIndex1"}, {"right_arm", "RightArm"},
+           {"right_fore_arm", "RightForeArm"}, {"right_hand", "RightHand"}, {"right_hand_index", "RightHandIndex1"}})
+    text += "  " + role + ": " + joint + "\n";
+  std::ofstream(map) << text;
+  RigOptions options;
+  options.skeleton = map.string();
+  try {
+    make_rig(skeleton_from_bvh(aistpp()), options, "dance.bvh");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), "dance.bvh");
+    EXPECT_NE(e.message().find("hips → left_up_leg (Hips → LHipJoint) has no length"), std::string::npos) << e.message();
   }
 }
 

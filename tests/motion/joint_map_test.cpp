@@ -99,7 +99,7 @@ std::vector<std::string> found_names(const JointMapMatch& match, const Skeleton&
 }
 
 TEST(JointMap, ThePresetsAreShipped) {
-  EXPECT_EQ(joint_map_presets(), (std::vector<std::string>{"aistpp", "cmu", "collar19", "h36m", "mixamo", "smpl24"}));
+  EXPECT_EQ(joint_map_presets(), (std::vector<std::string>{"aistpp", "cmu", "collar19", "h36m", "humanoid", "mixamo", "smpl24"}));
   for (const auto& name : joint_map_presets()) EXPECT_EQ(load_joint_map(name).name, name);
 }
 
@@ -233,7 +233,7 @@ TEST(JointMap, LoadRejectsAnUnknownPreset) {
     load_joint_map("kinect");
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(e.message().find("aistpp, cmu, collar19, h36m, mixamo, smpl24"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("aistpp, cmu, collar19, h36m, humanoid, mixamo, smpl24"), std::string::npos) << e.what();
   }
 }
 

@@ -57,6 +57,46 @@ TEST(MotionFromBvh, RootTrackAndRateComeFromTheFile) {
   EXPECT_EQ(motion.root_positions[1], Eigen::Vector3d(11, 21, 31));
 }
 
+// A static reference root above the hips, which carry the dancer's track in their own position
+// channels over an unrelated OFFSET; a leg without position channels. Two frames.
+const char* const kReferenceRoot =
+    "HIERARCHY\n"
+    "ROOT Reference\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+    "  JOINT Hips\n  {\n    OFFSET 7 8 9\n"
+    "    CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+    "    JOINT Leg\n    {\n      OFFSET 0 -4 0\n      CHANNELS 3 Zrotation Xrotation Yrotation\n"
+    "      End Site\n      {\n        OFFSET 0 0 0\n      }\n    }\n  }\n}\n"
+    "MOTION\nFrames: 2\nFrame Time: 0.0333333\n"
+    "0 0 0 0 0 0 1 90 -3 0 0 0 0 0 0\n"
+    "0 0 0 0 0 0 2 88 -1 90 0 0 0 0 0\n";
+
+TEST(MotionFromBvh, PositionChannelsOfOtherJointsAreTheirTranslations) {
+  const Motion motion = motion_from_bvh(parse_bvh(kReferenceRoot));
+  ASSERT_EQ(motion.translations.size(), 6u);
+  EXPECT_EQ(motion.root_positions[1], Eigen::Vector3d::Zero());
+  EXPECT_EQ(motion.offsets(0)[1], Eigen::Vector3d(1, 90, -3));  // the channels replace the OFFSET
+  EXPECT_EQ(motion.offsets(1)[1], Eigen::Vector3d(2, 88, -1));
+  EXPECT_EQ(motion.offsets(1)[2], Eigen::Vector3d(0, -4, 0));  // no channels: the OFFSET
+  std::vector<Eigen::Vector3d> p(3);
+  forward_kinematics(motion, 1, p);
+  EXPECT_EQ(p[1], Eigen::Vector3d(2, 88, -1));
+  // The hips turned 90° about z: the leg's (0, −4, 0) points along +x. One rotation's rounding.
+  EXPECT_LT((p[2] - Eigen::Vector3d(6, 88, -1)).norm(), test::angle_tolerance(2) * 4);
+  EXPECT_EQ(global_positions(motion)[4], p[1]);
+}
+
+TEST(BvhFromMotion, WritesTheTranslationsBackIntoThePositionChannels) {
+  const BvhFile layout = parse_bvh(kReferenceRoot);
+  Motion motion = motion_from_bvh(layout);
+  motion.translations[motion.index(1, 1)] = Eigen::Vector3d(5, 80, 4);
+  const BvhFile written = bvh_from_motion(motion, layout);
+  EXPECT_EQ(written.frame(0)[6], 1);
+  EXPECT_EQ(written.frame(1)[6], 5);
+  EXPECT_EQ(written.frame(1)[7], 80);
+  EXPECT_EQ(written.frame(1)[8], 4);
+  EXPECT_EQ(motion_from_bvh(written).offsets(1)[1], Eigen::Vector3d(5, 80, 4));
+}
+
 TEST(MotionFromBvh, AnyChannelOrderIsTheProductInFileOrder) {
   const Motion motion = motion_from_bvh(parse_bvh(kMixedChannels));
   const Eigen::Quaterniond mid =
@@ -118,7 +158,7 @@ TEST(BvhFromMotion, KeepsPartialRotationChannelsAndRestOffsets) {
   const Motion motion = motion_from_bvh(layout);
   const BvhFile written = bvh_from_motion(motion, layout);
   for (int t = 0; t < 2; ++t) {
-    // Mid's position channels hold its rest offset.
+    // Mid's position channels hold what the file keyed there (its rest offset).
     EXPECT_EQ(written.frame(t)[6], 0);
     EXPECT_EQ(written.frame(t)[7], 1);
     EXPECT_EQ(written.frame(t)[8], 0);

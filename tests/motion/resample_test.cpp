@@ -56,6 +56,22 @@ TEST(Retime, WholeSourceFramesAreCopiesAndOthersSlerpBetweenTheirNeighbours) {
   EXPECT_THROW(retime(motion, std::vector<double>{std::nan("")}), Error);
 }
 
+TEST(Retime, JointTranslationsAreCopiedOrInterpolatedLikeTheRootTrack) {
+  Motion motion = test::first_frames(test::load_motion(test::first_shared_dance()), 4);
+  motion.translations.resize(motion.rotations.size());
+  for (int t = 0; t < motion.frames; ++t)
+    for (int j = 0; j < motion.joint_count(); ++j)
+      motion.translations[motion.index(t, j)] = motion.skeleton.offsets[j] + Eigen::Vector3d(t, 2 * t, -t);
+  const Motion out = retime(motion, std::vector<double>{1, 2.25});
+  ASSERT_EQ(out.translations.size(), 2 * static_cast<std::size_t>(motion.joint_count()));
+  for (int j = 0; j < motion.joint_count(); ++j) {
+    EXPECT_EQ(out.offsets(0)[j], motion.offsets(1)[j]);
+    EXPECT_EQ(out.offsets(1)[j], 0.75 * motion.offsets(2)[j] + 0.25 * motion.offsets(3)[j]);
+  }
+  EXPECT_TRUE(retime(test::first_frames(test::load_motion(test::first_shared_dance()), 4), std::vector<double>{1.5})
+                  .translations.empty());
+}
+
 TEST(Resample, TheStepSnapsToWholeRatios) {
   EXPECT_EQ(resample_step(1 / 0.016667, 60), 1.0);
   EXPECT_EQ(resample_step(120, 60), 2.0);

@@ -50,6 +50,8 @@ std::vector<DancerFile> dancer_files() {
        },
        "aistpp"},
       {"one_spine", [](const motion::BvhFile& a) { return test::one_spine(a); }, "aistpp"},
+      {"humanoid_reference_root_30fps", [](const motion::BvhFile& a) { return test::at_rate(test::humanoid_suffixed(a), 30); },
+       "humanoid"},
       {"prop_in_hand_yxz",
        [](const motion::BvhFile& a) { return test::with_rotation_order(test::with_extra_joints(a, "RightHand", {"Fan"}), "YXZ"); },
        "aistpp"},

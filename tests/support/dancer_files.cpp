@@ -139,6 +139,74 @@ BvhFile at_rate(const BvhFile& bvh, double fps) {
   return out;
 }
 
+BvhFile rest_along_x(const BvhFile& bvh) {
+  const Motion m = motion::motion_from_bvh(bvh);
+  const int n = m.joint_count();
+  std::vector<Eigen::Quaterniond> turn(static_cast<std::size_t>(n), Eigen::Quaterniond::Identity());
+  for (int j = n - 1; j >= 0; --j) {
+    Eigen::Vector3d bone = bvh.joints[j].end_site.value_or(Eigen::Vector3d::Zero());
+    for (int c = n - 1; c > j; --c)  // the first child wins: the lowest index, visited last
+      if (bvh.joints[c].parent == j) bone = bvh.joints[c].offset;
+    if (bone.squaredNorm() > 0) turn[j] = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), bone);
+  }
+  BvhFile layout = bvh;
+  for (int j = 0; j < n; ++j) {
+    const int parent = bvh.joints[j].parent;
+    if (parent >= 0) layout.joints[j].offset = turn[parent].conjugate() * bvh.joints[j].offset;
+    if (bvh.joints[j].end_site) layout.joints[j].end_site = turn[j].conjugate() * *bvh.joints[j].end_site;
+  }
+  Motion out = m;
+  out.skeleton = motion::skeleton_from_bvh(layout);
+  for (int t = 0; t < m.frames; ++t)
+    for (int j = 0; j < n; ++j) {
+      const int parent = bvh.joints[j].parent;
+      const Eigen::Quaterniond above = parent < 0 ? Eigen::Quaterniond::Identity() : turn[parent].conjugate();
+      out.rotation(t, j) = above * m.rotation(t, j) * turn[j];
+    }
+  return motion::bvh_from_motion(out, layout);
+}
+
+BvhFile with_reference_root(const BvhFile& bvh, const std::string& name) {
+  const Motion m = motion::motion_from_bvh(bvh);
+  BvhFile layout;
+  layout.frame_time = bvh.frame_time;
+  BvhJoint root;
+  root.name = name;
+  root.parent = -1;
+  layout.joints.push_back(root);
+  for (BvhJoint joint : bvh.joints) {
+    joint.parent += 1;
+    if (joint.end_site) joint.end_site = Eigen::Vector3d::Zero();
+    layout.joints.push_back(joint);
+  }
+  // The old root's OFFSET is not where it is: its position channels say.
+  layout.joints[1].offset = m.root_positions[0] + Eigen::Vector3d(3, -1, 2);
+  for (BvhJoint& joint : layout.joints) {
+    std::vector<ChannelType> channels = {ChannelType::Xposition, ChannelType::Yposition, ChannelType::Zposition};
+    for (const ChannelType c : joint.channels)
+      if (motion::is_rotation(c)) channels.push_back(c);
+    if (channels.size() == 3) channels.insert(channels.end(), {ChannelType::Zrotation, ChannelType::Xrotation, ChannelType::Yrotation});
+    joint.channels = channels;
+  }
+  Motion out;
+  out.skeleton = motion::skeleton_from_bvh(layout);
+  out.fps = m.fps;
+  out.frames = m.frames;
+  const int n = out.joint_count();
+  out.rotations.resize(static_cast<std::size_t>(m.frames) * n);
+  out.translations.resize(out.rotations.size());
+  out.root_positions.assign(static_cast<std::size_t>(m.frames), Eigen::Vector3d::Zero());
+  for (int t = 0; t < m.frames; ++t) {
+    out.rotation(t, 0) = Eigen::Quaterniond::Identity();
+    out.translations[out.index(t, 0)].setZero();
+    for (int j = 1; j < n; ++j) {
+      out.rotation(t, j) = m.rotation(t, j - 1);
+      out.translations[out.index(t, j)] = j == 1 ? m.root_positions[t] : m.skeleton.offsets[j - 1];
+    }
+  }
+  return motion::bvh_from_motion(out, layout);
+}
+
 BvhFile with_extra_joints(const BvhFile& bvh, const std::string& parent, const std::vector<std::string>& names) {
   const auto it = std::find_if(bvh.joints.begin(), bvh.joints.end(), [&](const BvhJoint& j) { return j.name == parent; });
   const int p = static_cast<int>(it - bvh.joints.begin());
@@ -235,6 +303,20 @@ BvhFile one_spine(const BvhFile& aistpp) {
   for (const BvhJoint& joint : aistpp.joints)
     if (joint.name != "Spine1") keep.push_back(joint.name);
   return keep_joints(aistpp, keep);
+}
+
+BvhFile humanoid_suffixed(const BvhFile& aistpp) {
+  const BvhFile kept = keep_joints(aistpp, {"Hips", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RightUpLeg",
+                                            "RightLeg", "RightFoot", "RightToeBase", "Spine", "Spine1", "Neck1", "Head",
+                                            "LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand", "RightShoulder",
+                                            "RightArm", "RightForeArm", "RightHand"});
+  const BvhFile named = renamed(
+      kept, {{"LeftUpLeg", "UpperLeg_L"}, {"LeftLeg", "LowerLeg_L"}, {"LeftFoot", "Foot_L"}, {"LeftToeBase", "Toes_L"},
+             {"RightUpLeg", "UpperLeg_R"}, {"RightLeg", "LowerLeg_R"}, {"RightFoot", "Foot_R"}, {"RightToeBase", "Toes_R"},
+             {"Spine1", "Chest"}, {"Neck1", "Neck"}, {"LeftShoulder", "Shoulder_L"}, {"LeftArm", "UpperArm_L"},
+             {"LeftForeArm", "LowerArm_L"}, {"LeftHand", "Hand_L"}, {"RightShoulder", "Shoulder_R"},
+             {"RightArm", "UpperArm_R"}, {"RightForeArm", "LowerArm_R"}, {"RightHand", "Hand_R"}});
+  return with_reference_root(with_rotation_order(rest_along_x(named), "ZXY"), "joint_Root");
 }
 
 }  // namespace dancepro::test

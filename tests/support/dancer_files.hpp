@@ -42,6 +42,18 @@ motion::BvhFile scaled(motion::BvhFile bvh, double factor);
 // Resampled to `fps` (motion::resample).
 motion::BvhFile at_rate(const motion::BvhFile& bvh, double fps);
 
+// The same dance with another rest pose: every joint's frame turned (a constant rotation C_j per
+// joint) so that the bone to its first child, or to its End Site, lies along its +x axis, as in
+// rigs whose joints are oriented along their bones. Offsets, End Sites and rotations are
+// re-expressed (R'_j = C_parent⁻¹ R_j C_j): FK gives the same positions.
+motion::BvhFile rest_along_x(const motion::BvhFile& bvh);
+
+// A static reference root `name` (zero offset, never moving) above the file's root, which gets
+// the dance's track in its own position channels over an unrelated OFFSET; every joint gets
+// Xposition Yposition Zposition channels (its offset in every frame) before its rotations, and
+// every End Site a zero offset — what some exporters write.
+motion::BvhFile with_reference_root(const motion::BvhFile& bvh, const std::string& name);
+
 // Joints added below `parent`, each with its own rotation (a slow swing about x), e.g. fingers
 // or a prop.
 motion::BvhFile with_extra_joints(const motion::BvhFile& bvh, const std::string& parent,
@@ -57,7 +69,11 @@ motion::BvhFile h36m17(const motion::BvhFile& aistpp);
 motion::BvhFile smpl_named(const motion::BvhFile& aistpp);
 // Mixamo's names with the "mixamorig:" namespace;
 motion::BvhFile mixamo_named(const motion::BvhFile& aistpp);
-// one spine joint that carries the neck and the arms (AIST++'s Spine1 dropped).
+// one spine joint that carries the neck and the arms (AIST++'s Spine1 dropped);
 motion::BvhFile one_spine(const motion::BvhFile& aistpp);
+// a capture like Bandai Namco Research's: Unity's Humanoid bone names with the side as a suffix
+// (Hips, Spine, Chest, Neck, Head, Shoulder_L, UpperArm_L, …, Toes_R), bones along x,
+// `with_reference_root` ("joint_Root"), ZXY channels.
+motion::BvhFile humanoid_suffixed(const motion::BvhFile& aistpp);
 
 }  // namespace dancepro::test

@@ -20,7 +20,7 @@ namespace dancepro::data {
 struct DanceArrays {
   int frames = 0;
   std::vector<float> directions;              // frames × 60 (dance_set.hpp layout)
-  std::vector<float> root_positions;          // frames × 3
+  std::vector<float> root_positions;          // frames × 3: the hips' world position
   std::array<float, kBoneCount> bone_lengths{};  // ℓ_b of the motion's skeleton
 };
 

@@ -1,6 +1,7 @@
 // Forward kinematics (DESIGN §5.1): G_0 = R_0, p_0 = root; for j > 0 with parent π:
 // p_j = p_π + G_π · offset_j, G_j = G_π · R_j. Positions are in file units, in the world frame
-// of the BVH (y up for AIST++).
+// of the BVH (y up for AIST++). For a motion, offset_j is its translation of that frame where the
+// file keys one (Motion::translations).
 //
 // Arrays are frames × joints, row-major: element t · joint_count + j.
 #pragma once
@@ -25,9 +26,13 @@ enum class QuaternionMatrix {
 };
 
 // One frame. `local` holds joint_count() local rotations (normalised here); writes joint_count()
-// global positions and, if `global` is not empty, joint_count() global rotations.
+// global positions and, if `global` is not empty, joint_count() global rotations. The bones are
+// the skeleton's offsets.
 void forward_kinematics(const Skeleton& skeleton, std::span<const Eigen::Quaterniond> local,
                         const Eigen::Vector3d& root_position, std::span<Eigen::Vector3d> positions,
+                        std::span<Eigen::Quaterniond> global = {});
+// Frame t of `motion`, its joint translations included (Motion::offsets).
+void forward_kinematics(const Motion& motion, int t, std::span<Eigen::Vector3d> positions,
                         std::span<Eigen::Quaterniond> global = {});
 
 // One frame with QuaternionMatrix::AsStored: positions only, since the global "rotations" of

@@ -52,9 +52,11 @@ JointMap parse_joint_map(std::string_view yaml_text, const std::string& source =
 JointMap read_joint_map(const std::filesystem::path& path);
 
 // The folder holding the preset maps (configs/skeletons/ of the source tree this library was
-// built from), and the preset names in it ("aistpp", "cmu", "mixamo", "smpl24").
+// built from), the preset names in it ("aistpp", "cmu", …), and those names as one list for
+// messages and help ("aistpp, cmu, …").
 std::filesystem::path joint_map_preset_dir();
 std::vector<std::string> joint_map_presets();
+std::string joint_map_preset_list();
 // A preset name ("mixamo") or a path to a YAML map.
 JointMap load_joint_map(std::string_view preset_or_path);
 

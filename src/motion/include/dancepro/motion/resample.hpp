@@ -4,8 +4,8 @@
 // Both sample the motion at fractional frames: frame s shows local rotations slerped between
 // input frames ⌊s⌋ and ⌈s⌉ along the shorter arc (each pair hemisphere-aligned first, so
 // antipodal neighbours never shrink the blend the way the authors' component-wise lerp does,
-// DESIGN §5.3 step 7) and the root position interpolated linearly; a whole s copies its frame
-// exactly.
+// DESIGN §5.3 step 7) and the root position (and any joint translations) interpolated linearly;
+// a whole s copies its frame exactly.
 //
 // resample: output frame i shows time i / fps of the input, i.e. input frame s = i · fps_in /
 // fps_out. The output spans the same time: ⌊(T − 1) · fps_out / fps_in⌋ + 1 frames, so frame 0 is

@@ -24,6 +24,9 @@ struct Skeleton {
   int joint_count() const { return static_cast<int>(names.size()); }
   // Joint j's End Site offset, or nullopt.
   std::optional<Eigen::Vector3d> end_site(int j) const;
+  // The same where it has length: an End Site a bone can be aimed at (exporters also write
+  // `OFFSET 0 0 0` End Sites, which only mark where a chain ends).
+  std::optional<Eigen::Vector3d> tip_end_site(int j) const;
   // Index of the joint called `name`, or -1.
   int find(std::string_view name) const;
 };

@@ -44,9 +44,10 @@ Modes: full (timing and amplitude), align (timing only: the input's poses retime
 spatial (amplitude only, the input's timing).
 
 Skeletons: --skeleton auto picks the preset that finds most of the canonical joints (PRESETS;
-configs/skeletons/); tips that are only End Sites, and a missing toe,
-hand tip, spine or neck joint, are supplied and reported (docs/skeletons.md). Z-up files and any units
-work: --up and --units override what is detected.
+configs/skeletons/); tips that are only End Sites, and a missing toe, hand tip, spine or neck joint,
+are supplied and reported (docs/skeletons.md). Z-up files and any units work, and a dancer facing
+another way than AIST++'s (+z) is turned to face +z for the networks and back for the output:
+--up, --units and --facing override what is detected.
 
 Many dances: --input DIR --music-dir DIR pairs each DIR/NAME.bvh with NAME.wav|flac|ogg|mp3 (or, for
 AIST++ names, the song id: gBR_..._mBR0_ch01 -> mBR0.mp3); --list FILE takes lines "DANCE SONG
@@ -143,6 +144,9 @@ int main(int argc, char** argv) {
   app.add_option("--skeleton", r.options.rig.skeleton, "joint map: auto, a preset name, or MAP.yaml")->capture_default_str();
   app.add_option("--up", r.options.rig.up, "the file's up axis: auto, y, z, x, -y, -z, -x")->capture_default_str();
   app.add_option("--units", r.options.rig.units, "the file's units: auto, m, cm, mm, in, ft")->capture_default_str();
+  app.add_option("--facing", r.options.rig.facing,
+                 "the file's axis the dancer faces: auto, z, -z, x, -x, y, -y (the networks see the dancer facing +z)")
+      ->capture_default_str();
   app.add_option("--band", r.options.band_s,
                  "seconds the alignment may move a frame from where it is danced (a band of DTW; 0: unlimited)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();

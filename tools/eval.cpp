@@ -39,6 +39,7 @@ struct Predictions {
   std::string model_dir;  // run the pipeline here
   std::string mode = "full";
   double band_s = 0;
+  std::string facing = "auto";
   int jobs = 1;
   int threads = 0;
 };
@@ -57,13 +58,15 @@ std::pair<PositionSet, SetLabel> predicted_set(const Predictions& p, const Amate
   EnhanceOptions options;
   options.mode = parse_mode(p.mode);
   options.band_s = p.band_s;
+  options.rig.facing = p.facing;
   const c10::Device device(c10::kCPU);
   dancepro::nn::set_torch_threads(std::max(1, dancepro::io::resolve_threads(p.threads) / p.jobs));
   const Enhancer enhancer(
       load_models(p.model_dir, needs_alignment(options.mode), needs_enhancement(options.mode), device), device);
   char band[48] = "";
   if (p.band_s > 0) std::snprintf(band, sizeof band, ", --band %g", p.band_s);
-  label.name = "enhanced by " + p.model_dir + " (--mode " + p.mode + band + ")";
+  const std::string facing = p.facing == "auto" ? "" : ", --facing " + p.facing;
+  label.name = "enhanced by " + p.model_dir + " (--mode " + p.mode + band + facing + ")";
   if (options.mode == EnhanceMode::Spatial) label.alignment = "identity; the enhancement network only";
   return {enhance_set(enhancer, manifest, input, options, p.jobs), label};
 #else
@@ -122,6 +125,9 @@ int main(int argc, char** argv) {
   app.add_option("--mode", predictions.mode, "with --model: full | align | spatial")->capture_default_str();
   app.add_option("--band", predictions.band_s, "with --model: as enhance --band (seconds; 0: the authors' free DTW)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--facing", predictions.facing,
+                 "with --model: as enhance --facing (z: no dance is turned, as the training code reads them)")
+      ->capture_default_str();
   app.add_option("--jobs", predictions.jobs, "with --model: dances at a time")->check(CLI::Range(1, 256));
   app.add_option("--threads", predictions.threads, "with --model: CPU threads in all (default: all cores)");
   app.add_option("--json", json_path, "also write the report, with every option used, as JSON");

@@ -148,6 +148,7 @@ nlohmann::json skeleton_json(const SkeletonView& view, const dancepro::motion::S
   if (view.rig) {
     out["assumed"] = view.rig->assumptions();
     out["up_axis"] = view.rig->up_axis;
+    out["facing_axis"] = view.rig->facing_axis;
     out["units"] = view.rig->units.empty() ? nlohmann::json() : nlohmann::json(view.rig->units);
     out["metres_per_unit"] = view.rig->metres_per_unit;
   } else {

@@ -255,7 +255,50 @@ CanonicalRig make_rig(const Skeleton& skeleton, const RigOptions& options, const
   return rig;
 }
 
+namespace {
+
+// The facing half of frame_rig, once to_y_up is set: a turn about +y by a multiple of 90° (the
+// facing detected) or onto the given axis.
+void frame_facing(CanonicalRig& rig, const Motion& file_motion, const RigOptions& options, const std::string& source) {
+  rig.facing_turn = Eigen::Quaterniond::Identity();
+  // In the y-up world: the direction the dancer faces, or the given axis turned y-up.
+  Eigen::Vector3d forward;
+  if (options.facing == "auto") {
+    const Motion motion = to_rig_motion(rig, file_motion);
+    const std::vector<Eigen::Vector3d> p = global_positions(motion);
+    const int n = motion.joint_count();
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int t = 0; t < motion.frames; ++t) {
+      const Eigen::Vector3d* frame = p.data() + static_cast<std::size_t>(t) * n;
+      sum += (frame[rig.canonical[1]] - frame[rig.canonical[5]]).cross(Eigen::Vector3d::UnitY());
+    }
+    // The nearest of ±x, ±z (none when the hips never point anywhere: no turn).
+    const double heading = sum.x() == 0 && sum.z() == 0 ? 0 : std::atan2(sum.x(), sum.z());
+    const double quarter = std::round(heading / (std::numbers::pi / 2)) * (std::numbers::pi / 2);
+    forward = Eigen::Vector3d(std::round(std::sin(quarter)), 0, std::round(std::cos(quarter)));
+    rig.facing_detected = true;
+  } else {
+    if (!is_axis_name(options.facing))
+      throw Error("--facing: expected auto, x, y, z, -x, -y or -z, got '" + options.facing + "'");
+    forward = rig.to_y_up * axis_vector(options.facing);
+    if (std::abs(forward.y()) > 0.5)
+      throw Error(source, "--facing " + options.facing + " is the up axis (" + rig.up_axis +
+                              ") or its opposite: the dancer faces a horizontal axis");
+    rig.facing_detected = false;
+  }
+  if (forward != Eigen::Vector3d::UnitZ())
+    rig.facing_turn = Eigen::AngleAxisd(-std::atan2(forward.x(), forward.z()), Eigen::Vector3d::UnitY());
+  // The file's axis that turns into that direction.
+  const Eigen::Vector3d in_file = rig.to_y_up.conjugate() * forward;
+  Eigen::Index axis = 0;
+  in_file.cwiseAbs().maxCoeff(&axis);
+  rig.facing_axis = std::string(in_file[axis] < 0 ? "-" : "") + "xyz"[axis];
+}
+
+}  // namespace
+
 void frame_rig(CanonicalRig& rig, const Motion& file_motion, const RigOptions& options, const std::string& source) {
+  rig.facing_turn = Eigen::Quaterniond::Identity();
   if (options.up == "auto") {
     rig.to_y_up = Eigen::Quaterniond::Identity();
     const Motion motion = to_rig_motion(rig, file_motion);
@@ -277,6 +320,7 @@ void frame_rig(CanonicalRig& rig, const Motion& file_motion, const RigOptions& o
     rig.up_detected = false;
   }
   rig.to_y_up = Eigen::Quaterniond::FromTwoVectors(axis_vector(rig.up_axis), Eigen::Vector3d::UnitY());
+  frame_facing(rig, file_motion, options, source);
 
   const BoneLengths lengths = canonical_bone_lengths(rig.skeleton, rig.canonical);
   rig.leg_length = lengths[2] + lengths[3];
@@ -336,8 +380,8 @@ Motion to_rig_motion(const CanonicalRig& rig, const Motion& file_motion) {
       out.translations[out.index(t, j)] = f < 0 ? rig.skeleton.offsets[j] : share[j] * file_motion.offsets(t)[f];
     }
     // The root is joint 0 of both (nothing is inserted above it): turning it turns the world.
-    out.rotation(t, 0) = rig.to_y_up * out.rotation(t, 0);
-    out.root_positions[t] = rig.to_y_up * file_motion.root_positions[t];
+    out.rotation(t, 0) = rig.to_canonical() * out.rotation(t, 0);
+    out.root_positions[t] = rig.to_canonical() * file_motion.root_positions[t];
   }
   return out;
 }
@@ -371,7 +415,7 @@ Motion from_rig_motion(const CanonicalRig& rig, const Motion& rig_motion) {
   out.rotations.resize(static_cast<std::size_t>(out.frames) * rig.file_joint_count);
   out.root_positions.resize(static_cast<std::size_t>(out.frames));
   if (!rig_motion.translations.empty()) out.translations.resize(out.rotations.size());
-  const Eigen::Quaterniond to_file = rig.to_y_up.conjugate();
+  const Eigen::Quaterniond to_file = rig.to_canonical().conjugate();
   for (int t = 0; t < out.frames; ++t) {
     for (int j = 0; j < rig.skeleton.joint_count(); ++j) {
       const int f = rig.file_joint[j];
@@ -413,6 +457,9 @@ std::vector<std::string> CanonicalRig::assumptions() const {
   }
   char text[160];
   std::snprintf(text, sizeof text, "up axis %s (%s)", up_axis.c_str(), up_detected ? "detected" : "given");
+  notes.emplace_back(text);
+  std::snprintf(text, sizeof text, "facing %s (%s)%s", facing_axis.c_str(), facing_detected ? "detected" : "given",
+                facing_turn.coeffs() == Eigen::Quaterniond::Identity().coeffs() ? "" : ": turned to face +z for the networks");
   notes.emplace_back(text);
   if (units.empty())
     std::snprintf(text, sizeof text, "units: about %.3g cm per unit (estimated from the leg length %.4g)", 100 * metres_per_unit, leg_length);

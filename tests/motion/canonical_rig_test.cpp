@@ -129,6 +129,47 @@ TEST(CanonicalRig, AZUpFileIsTurnedYUpAndBack) {
   EXPECT_LT(largest_difference(global_positions(back), global_positions(motion_from_bvh(file))), 1e-9);
 }
 
+TEST(CanonicalRig, ADancerFacingAnotherWayIsTurnedToFacePlusZAndBack) {
+  const CanonicalRig plain = rig_of(aistpp());
+  EXPECT_EQ(plain.facing_axis, "z");
+  EXPECT_TRUE(plain.facing_detected);
+  EXPECT_EQ(plain.facing_turn.coeffs(), Eigen::Quaterniond::Identity().coeffs());  // AIST++ is not turned
+  const Motion original = to_rig_motion(plain, motion_from_bvh(aistpp()));
+  for (const auto& [degrees, axis] : std::vector<std::pair<double, std::string>>{{90, "x"}, {180, "-z"}, {-90, "-x"}}) {
+    const BvhFile file = test::turned(aistpp(), degrees);
+    const CanonicalRig rig = rig_of(file);
+    EXPECT_EQ(rig.facing_axis, axis) << degrees;
+    // The networks see the dance as the unturned file gives it (float64 round-off of an Euler
+    // round trip and two turns, × positions of ~20 units), and the output is turned back.
+    const Motion rig_motion = to_rig_motion(rig, motion_from_bvh(file));
+    EXPECT_LT(largest_difference(global_positions(rig_motion), global_positions(original)), 1e-9) << degrees;
+    EXPECT_LT(largest_difference(file_positions(rig, rig_motion), global_positions(motion_from_bvh(file))), 1e-9);
+  }
+  // A Z-up file faces -y in its own axes, which turn y-up to +z: no turn.
+  const CanonicalRig z_up = rig_of(test::z_up(aistpp()));
+  EXPECT_EQ(z_up.facing_axis, "-y");
+  EXPECT_LT((z_up.facing_turn.coeffs() - Eigen::Quaterniond::Identity().coeffs()).norm(), 1e-12);
+}
+
+TEST(CanonicalRig, TheFacingCanBeGivenButNotAlongTheUpAxis) {
+  RigOptions options;
+  options.facing = "-z";
+  const CanonicalRig rig = rig_of(aistpp(), options);
+  EXPECT_EQ(rig.facing_axis, "-z");
+  EXPECT_FALSE(rig.facing_detected);
+  EXPECT_LT((rig.facing_turn * Eigen::Vector3d(0, 0, -1) - Eigen::Vector3d::UnitZ()).norm(), 1e-15);
+  options.facing = "-y";
+  try {
+    rig_of(aistpp(), options);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), "dance.bvh");
+    EXPECT_NE(e.message().find("--facing -y is the up axis (y)"), std::string::npos) << e.message();
+  }
+  options.facing = "north";
+  EXPECT_THROW(rig_of(aistpp(), options), Error);
+}
+
 TEST(CanonicalRig, TheUpAxisCanBeGiven) {
   RigOptions options;
   options.up = "z";

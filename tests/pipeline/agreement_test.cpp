@@ -1,6 +1,9 @@
 // The tools agree with the library: `enhance` over the 80 amateur copies of the validation split
 // (../shared/data/amateur_val), then `eval --pred`, give the numbers tests/train/shipped_models_test.cpp
-// pins for the shipped models (docs/training.md §5); `eval --model` gives them in one go.
+// pins for the shipped models (docs/training.md §5); `eval --model` gives them in one go. Both with
+// `--facing z`: the library reads the dances as they are, while the tools by default turn a
+// dancer who faces mostly another way (one val dance, gJB_sBM_cAll_d08) to face +z — the
+// figures of that default are pinned too.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -21,19 +24,21 @@ namespace fs = std::filesystem;
 // BVHs differs from the library's by the BVH's 6 printed decimals (≈ 1e−6 units), far inside it.
 constexpr double kTimeError = 20.089, kTimeErrorTolerance = 0.005;
 constexpr double kPoseError = 2.4121, kPoseErrorTolerance = 0.0005;
+// With the dancers facing +z (docs/skeletons.md §3), the same tolerances.
+constexpr double kFacingTimeError = 20.033, kFacingPoseError = 2.4081;
 
 std::string eval_command(const std::string& arguments) {
   return quoted(test::tool_path("eval")) + " --manifest " + quoted(test::amateur_val_folder() / "manifest.json") +
          " --amateur-dir " + quoted(test::amateur_val_bvh_dir()) + " --no-fid-g --no-beat-align " + arguments;
 }
 
-void expect_pinned_row(const fs::path& json) {
+void expect_pinned_row(const fs::path& json, double time_error = kTimeError, double pose_error = kPoseError) {
   const nlohmann::json report = nlohmann::json::parse(std::ifstream(json));
   ASSERT_EQ(report["rows"].size(), 2u);
   EXPECT_NEAR(report["rows"][0]["metrics"]["time_error"]["value"].get<double>(), 23.635, 0.001);  // the input
   const auto& enhanced = report["rows"][1]["metrics"];
-  EXPECT_NEAR(enhanced["time_error"]["value"].get<double>(), kTimeError, kTimeErrorTolerance);
-  EXPECT_NEAR(enhanced["pose_error"]["value"].get<double>(), kPoseError, kPoseErrorTolerance);
+  EXPECT_NEAR(enhanced["time_error"]["value"].get<double>(), time_error, kTimeErrorTolerance);
+  EXPECT_NEAR(enhanced["pose_error"]["value"].get<double>(), pose_error, kPoseErrorTolerance);
 }
 
 TEST(Agreement, EnhanceThenEvalGiveThePinnedValidationNumbers) {
@@ -47,7 +52,7 @@ TEST(Agreement, EnhanceThenEvalGiveThePinnedValidationNumbers) {
   }
   std::string output;
   ASSERT_EQ(test::run_command(quoted(test::tool_path("enhance")) + " --list " + quoted(dir / "pairs.txt") + " --out " +
-                                  quoted(dir / "out") + " --jobs 2 --threads 2",
+                                  quoted(dir / "out") + " --facing z --jobs 2 --threads 2",
                               &output),
             0)
       << output;
@@ -67,11 +72,22 @@ TEST(Agreement, EvalWithTheModelGivesTheSameNumbers) {
   const fs::path dir = test::output_dir("model");
   std::string output;
   ASSERT_EQ(test::run_command(eval_command("--model " + quoted(test::source_dir() / "data/models") +
-                                           " --jobs 2 --threads 2 --json " + quoted(dir / "eval.json")),
+                                           " --facing z --jobs 2 --threads 2 --json " + quoted(dir / "eval.json")),
                               &output),
             0)
       << output;
   expect_pinned_row(dir / "eval.json");
+}
+
+TEST(Agreement, ByDefaultADancerIsTurnedToFaceTheWayTheNetworksKnow) {
+  const fs::path dir = test::output_dir("model_facing");
+  std::string output;
+  ASSERT_EQ(test::run_command(eval_command("--model " + quoted(test::source_dir() / "data/models") +
+                                           " --jobs 2 --threads 2 --json " + quoted(dir / "eval.json")),
+                              &output),
+            0)
+      << output;
+  expect_pinned_row(dir / "eval.json", kFacingTimeError, kFacingPoseError);
 }
 
 }  // namespace

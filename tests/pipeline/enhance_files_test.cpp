@@ -50,6 +50,7 @@ std::vector<DancerFile> dancer_files() {
        },
        "aistpp"},
       {"one_spine", [](const motion::BvhFile& a) { return test::one_spine(a); }, "aistpp"},
+      {"facing_x", [](const motion::BvhFile& a) { return test::turned(a, 90); }, "aistpp"},
       {"humanoid_reference_root_30fps", [](const motion::BvhFile& a) { return test::at_rate(test::humanoid_suffixed(a), 30); },
        "humanoid"},
       {"prop_in_hand_yxz",

@@ -119,6 +119,16 @@ BvhFile z_up(const BvhFile& bvh) {
   return motion::bvh_from_motion(m, layout);
 }
 
+BvhFile turned(const BvhFile& bvh, double degrees) {
+  const Eigen::Quaterniond r(Eigen::AngleAxisd(degrees * std::numbers::pi / 180, Eigen::Vector3d::UnitY()));
+  Motion m = motion::motion_from_bvh(bvh);
+  for (int t = 0; t < m.frames; ++t) {
+    m.rotation(t, 0) = r * m.rotation(t, 0);
+    m.root_positions[t] = r * m.root_positions[t];
+  }
+  return motion::bvh_from_motion(m, bvh);
+}
+
 BvhFile scaled(BvhFile bvh, double factor) {
   for (BvhJoint& joint : bvh.joints) {
     joint.offset *= factor;

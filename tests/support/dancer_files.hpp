@@ -36,6 +36,10 @@ motion::BvhFile with_rotation_order(const motion::BvhFile& bvh, const std::strin
 // Z-up capture of the same dance.
 motion::BvhFile z_up(const motion::BvhFile& bvh);
 
+// The dance turned about +y by `degrees` (the root's track and rotation): the dancer faces
+// another way in the same world.
+motion::BvhFile turned(const motion::BvhFile& bvh, double degrees);
+
 // Offsets, End Sites and root positions × `factor` (other units).
 motion::BvhFile scaled(motion::BvhFile bvh, double factor);
 

@@ -24,8 +24,12 @@
 //    joint carries the neck and the arms, it plays spine1 and `spine` is the synthesised one.
 // Every other role must be a joint; the error names the missing roles and how to write a map.
 //
-// The networks see a y-up world. The rig's motions are the file's turned so that its up axis
-// (detected from the dance or given) is +y; the units (detected from the leg length or given) only
+// The networks see a y-up world with the dancer facing +z, as AIST++'s dancers do: the rig's
+// motions are the file's turned so that its up axis (detected from the dance or given) is +y and
+// the horizontal axis the dancer faces most (the mean of left hip → right hip × up over the dance,
+// snapped to the nearest axis, or given) is +z — the networks' inputs are not invariant to a turn
+// about the vertical, and a dancer facing +x loses a third of the enhancement (docs/skeletons.md
+// §3). An AIST++ dance faces +z within 45° and is not turned. The units (detected from the leg length or given) only
 // scale what is measured in them (foot contact thresholds, reports) — directions and the networks'
 // inputs do not depend on them.
 #pragma once
@@ -60,6 +64,9 @@ struct RigOptions {
   // "auto" (from the leg length, assuming a 0.82 m leg: named when it is near m, cm, mm, in or
   // ft) or the file's unit: m, cm, mm, in, ft.
   std::string units = "auto";
+  // "auto" (from the dance, as above) or the file's axis the dancer faces: x, y, z, -x, -y, -z,
+  // perpendicular to the up axis.
+  std::string facing = "auto";
 };
 
 struct CanonicalRig {
@@ -74,7 +81,12 @@ struct CanonicalRig {
   // The file's frame, once frame_rig has looked at a dance (or taken the options).
   std::string up_axis = "y";            // x, y, z, -x, -y, -z
   bool up_detected = false;
-  Eigen::Quaterniond to_y_up = Eigen::Quaterniond::Identity();  // file world → canonical world
+  Eigen::Quaterniond to_y_up = Eigen::Quaterniond::Identity();  // file world → y-up world
+  std::string facing_axis = "z";        // the file's axis the dancer faces
+  bool facing_detected = false;
+  Eigen::Quaterniond facing_turn = Eigen::Quaterniond::Identity();  // y-up world → facing +z (about y)
+  // File world → canonical world: up to +y, then facing to +z.
+  Eigen::Quaterniond to_canonical() const { return facing_turn * to_y_up; }
   double leg_length = 0;                // thigh + shin of the left leg, file units
   double scale = 1;                     // leg_length / AIST++'s (13.73 units)
   double metres_per_unit = 0;
@@ -91,13 +103,15 @@ struct CanonicalRig {
 // docs/skeletons.md" or names the misplaced role.
 CanonicalRig make_rig(const Skeleton& skeleton, const RigOptions& options, const std::string& source);
 
-// Sets the rig's up axis and units from options.up / options.units, detecting what is "auto"
-// from `file_motion` (a motion of the file's skeleton). Throws dancepro::Error naming `source`
-// when the up axis cannot be told (no axis within 45° of the mean upward direction; pass --up).
+// Sets the rig's up axis, facing and units from options.up / .facing / .units, detecting what is
+// "auto" from `file_motion` (a motion of the file's skeleton). Throws dancepro::Error naming
+// `source` when the up axis cannot be told (no axis within 45° of the mean upward direction; pass
+// --up) or a given facing is not horizontal.
 void frame_rig(CanonicalRig& rig, const Motion& file_motion, const RigOptions& options,
                const std::string& source);
 
-// A motion of the file's skeleton as a motion of the rig (added joints at identity), turned y-up.
+// A motion of the file's skeleton as a motion of the rig (added joints at identity), turned into
+// the canonical world (to_canonical).
 Motion to_rig_motion(const CanonicalRig& rig, const Motion& file_motion);
 // And back: the added joints dropped, turned into the file's frame.
 Motion from_rig_motion(const CanonicalRig& rig, const Motion& rig_motion);

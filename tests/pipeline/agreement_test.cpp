@@ -68,26 +68,24 @@ TEST(Agreement, EnhanceThenEvalGiveThePinnedValidationNumbers) {
   EXPECT_NE(markdown.find("| Enhanced | 20.0"), std::string::npos) << markdown;
 }
 
-TEST(Agreement, EvalWithTheModelGivesTheSameNumbers) {
-  const fs::path dir = test::output_dir("model");
+// `eval --model data/models` with `arguments`, its JSON report in output_dir(name).
+fs::path eval_with_the_model(const std::string& name, const std::string& arguments) {
+  const fs::path json = test::output_dir(name) / "eval.json";
   std::string output;
-  ASSERT_EQ(test::run_command(eval_command("--model " + quoted(test::source_dir() / "data/models") +
-                                           " --facing z --jobs 2 --threads 2 --json " + quoted(dir / "eval.json")),
+  EXPECT_EQ(test::run_command(eval_command("--model " + quoted(test::source_dir() / "data/models") + " " + arguments +
+                                           " --jobs 2 --threads 2 --json " + quoted(json)),
                               &output),
             0)
       << output;
-  expect_pinned_row(dir / "eval.json");
+  return json;
+}
+
+TEST(Agreement, EvalWithTheModelGivesTheSameNumbers) {
+  expect_pinned_row(eval_with_the_model("model", "--facing z"));
 }
 
 TEST(Agreement, ByDefaultADancerIsTurnedToFaceTheWayTheNetworksKnow) {
-  const fs::path dir = test::output_dir("model_facing");
-  std::string output;
-  ASSERT_EQ(test::run_command(eval_command("--model " + quoted(test::source_dir() / "data/models") +
-                                           " --jobs 2 --threads 2 --json " + quoted(dir / "eval.json")),
-                              &output),
-            0)
-      << output;
-  expect_pinned_row(dir / "eval.json", kFacingTimeError, kFacingPoseError);
+  expect_pinned_row(eval_with_the_model("model_facing", ""), kFacingTimeError, kFacingPoseError);
 }
 
 }  // namespace

@@ -122,7 +122,9 @@ int main(int argc, char** argv) {
                                       "on every dance, in memory")
                            ->check(CLI::ExistingDirectory);
   pred->excludes(model);
-  app.add_option("--mode", predictions.mode, "with --model: full | align | spatial")->capture_default_str();
+  app.add_option("--mode", predictions.mode, "with --model: full | align | spatial")
+      ->check(CLI::IsMember({"full", "align", "spatial"}))
+      ->capture_default_str();
   app.add_option("--band", predictions.band_s, "with --model: as enhance --band (seconds; 0: the authors' free DTW)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--facing", predictions.facing,

@@ -89,8 +89,7 @@ SkeletonView skeleton_view(const std::string& which, const BvhFile& bvh, const s
   SkeletonView view;
   if (which == "auto") {
     auto best = dancepro::motion::best_joint_map(skeleton);
-    if (!best) throw dancepro::Error(path, "no skeleton preset finds the canonical roles of this skeleton (--skeleton auto); "
-                                           "write a joint map (docs/skeletons.md)");
+    if (!best) throw dancepro::Error(path, dancepro::motion::no_preset_fits(skeleton));
     view.map = std::move(best->first);
     view.match = std::move(best->second);
   } else {

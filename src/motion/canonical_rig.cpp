@@ -58,9 +58,7 @@ std::pair<JointMap, JointMapMatch> choose_map(const Skeleton& skeleton, const Ri
     return {std::move(map), std::move(match)};
   }
   if (auto best = best_joint_map(skeleton)) return std::move(*best);
-  throw Error(source, "no skeleton preset (" + joint_map_preset_list() +
-                          ") finds the canonical joints of this skeleton; write a joint map for it (docs/skeletons.md) "
-                          "and pass it with --skeleton MAP.yaml");
+  throw Error(source, no_preset_fits(skeleton));
 }
 
 Roles find_roles(const Skeleton& skeleton, const JointMap& map, const JointMapMatch& match,

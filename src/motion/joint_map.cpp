@@ -264,6 +264,32 @@ std::optional<JointMap> detect_joint_map(const Skeleton& skeleton) {
   return std::nullopt;
 }
 
+std::string no_preset_fits(const Skeleton& skeleton) {
+  std::string closest;
+  JointMapMatch closest_match;
+  int most = 0;
+  for (const std::string& name : joint_map_presets()) {
+    JointMapMatch match = match_joint_map(load_joint_map(name), skeleton);
+    const int found = kCanonicalJointCount - static_cast<int>(match.missing().size());
+    if (found <= most) continue;
+    most = found;
+    closest = name;
+    closest_match = std::move(match);
+  }
+  std::string text = "no skeleton preset (" + joint_map_preset_list() + ") finds the canonical joints of this skeleton";
+  if (most > 0) {
+    const std::vector<int> missing = closest_match.missing();
+    std::string roles;
+    for (const int c : missing) roles += (roles.empty() ? "" : ", ") + std::string(kCanonicalRoles[c]);
+    text += ": the closest, " + closest + ", finds " + std::to_string(most) + " of the " +
+            std::to_string(kCanonicalJointCount) + " roles";
+    if (!missing.empty()) text += " (none for " + roles + ")";
+    if (!closest_match.misplaced.empty())
+      text += ", " + std::to_string(closest_match.misplaced.size()) + " of them out of place";
+  }
+  return text + "; write a joint map for it (docs/skeletons.md) and pass it with --skeleton MAP.yaml";
+}
+
 std::optional<std::pair<JointMap, JointMapMatch>> best_joint_map(const Skeleton& skeleton) {
   std::optional<std::pair<JointMap, JointMapMatch>> best;
   std::size_t best_found = 0;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "dancepro/io/error.hpp"
 #include "dancepro/motion/bone_directions.hpp"
@@ -285,6 +286,24 @@ TEST(CanonicalRig, ACanonicalBoneWithoutLengthNamesItsJoints) {
   } catch (const Error& e) {
     EXPECT_EQ(e.file(), "dance.bvh");
     EXPECT_NE(e.message().find("hips → left_up_leg (Hips → LHipJoint) has no length"), std::string::npos) << e.message();
+  }
+}
+
+TEST(CanonicalRig, ASkeletonNoPresetFitsNamesTheClosestAndWhatItLacks) {
+  std::map<std::string, std::string> names;
+  for (const auto& joint : aistpp().joints)
+    if (joint.name != "Hips" && joint.name != "Spine" && joint.name != "Head") names[joint.name] = "bone_" + joint.name;
+  try {
+    make_rig(skeleton_from_bvh(test::renamed(aistpp(), names)), {}, "rig.bvh");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), "rig.bvh");
+    // Several presets find the three; the first in order is named.
+    EXPECT_NE(e.message().find("the closest, aistpp, finds 3 of the 21 roles (none for left_up_leg, left_leg"),
+              std::string::npos)
+        << e.message();
+    EXPECT_NE(e.message().find("right_hand_index); write a joint map for it (docs/skeletons.md)"), std::string::npos)
+        << e.message();
   }
 }
 

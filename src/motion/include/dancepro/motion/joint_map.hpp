@@ -96,4 +96,8 @@ std::optional<JointMap> detect_joint_map(const Skeleton& skeleton);
 // or finds fewer than half of them. What canonical_rig.hpp starts from for `--skeleton auto`.
 std::optional<std::pair<JointMap, JointMapMatch>> best_joint_map(const Skeleton& skeleton);
 
+// The error for a skeleton no preset fits (best_joint_map gave nullopt), for a dancer to act on:
+// the presets tried, the closest one and the roles it could not find, and how to write a map.
+std::string no_preset_fits(const Skeleton& skeleton);
+
 }  // namespace dancepro::motion

@@ -95,6 +95,10 @@ DanceOutcome augment_one(const DanceInput& input, const AugmentJob& job, int ik_
   try {
     layout = motion::read_bvh(input.bvh);
     professional = motion::motion_from_bvh(layout);
+    // The authors' augmentation (IK included) models a rigid skeleton with the OFFSETs as bones.
+    if (!professional.translations.empty())
+      throw Error(input.bvh.string(), "position channels on joints other than the root: the augmentation takes "
+                                      "a skeleton whose only translated joint is its root (AIST++'s layout)");
     analysis = analyse_dance(professional, job.config);
   } catch (const Error& e) {
     outcome.skipped.push_back({input.name, e.what()});

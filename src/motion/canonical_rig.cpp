@@ -368,6 +368,7 @@ Motion to_rig_motion(const CanonicalRig& rig, const Motion& file_motion) {
     }
   }
   if (!file_motion.translations.empty()) out.translations.resize(out.rotations.size());
+  const Eigen::Quaterniond to_canonical = rig.to_canonical();
   for (int t = 0; t < out.frames; ++t) {
     for (int j = 0; j < n; ++j) {
       const int f = rig.file_joint[j];
@@ -378,8 +379,8 @@ Motion to_rig_motion(const CanonicalRig& rig, const Motion& file_motion) {
       out.translations[out.index(t, j)] = f < 0 ? rig.skeleton.offsets[j] : share[j] * file_motion.offsets(t)[f];
     }
     // The root is joint 0 of both (nothing is inserted above it): turning it turns the world.
-    out.rotation(t, 0) = rig.to_canonical() * out.rotation(t, 0);
-    out.root_positions[t] = rig.to_canonical() * file_motion.root_positions[t];
+    out.rotation(t, 0) = to_canonical * out.rotation(t, 0);
+    out.root_positions[t] = to_canonical * file_motion.root_positions[t];
   }
   return out;
 }

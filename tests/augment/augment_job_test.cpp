@@ -10,6 +10,7 @@
 #include "dancepro/io/npy.hpp"
 #include "dancepro/motion/bvh.hpp"
 #include "shared_inputs.hpp"
+#include "support/dancer_files.hpp"
 #include "support/test_paths.hpp"
 
 namespace dancepro::augment {
@@ -134,6 +135,8 @@ TEST(RunAugmentJob, BadInputsAreSkippedWithTheirReasonAndTheRestGoOn) {
     renamed.replace(renamed.find("LeftForeArm"), 11, "LeftElbow00");
     std::ofstream(in / "d_no_forearm.bvh") << renamed;
   }
+  motion::write_bvh(in / "e_keyed_positions.bvh",
+                    test::with_reference_root(motion::read_bvh(professional_bvh_dir() / (kDances[0] + ".bvh")), "Reference"));
   InputSources sources;
   sources.input_dir = in;
   AugmentJob job;
@@ -145,13 +148,16 @@ TEST(RunAugmentJob, BadInputsAreSkippedWithTheirReasonAndTheRestGoOn) {
   const auto report = run_augment_job(job);
   ASSERT_EQ(report.items.size(), 1u);
   EXPECT_EQ(report.items[0].input.name, "a_good");
-  ASSERT_EQ(report.skipped.size(), 3u);
+  ASSERT_EQ(report.skipped.size(), 4u);
   EXPECT_EQ(report.skipped[0].name, "b_truncated");
   EXPECT_EQ(report.skipped[1].name, "c_short");
   EXPECT_NE(report.skipped[1].reason.find("too short"), std::string::npos) << report.skipped[1].reason;
   EXPECT_EQ(report.skipped[2].name, "d_no_forearm");
   EXPECT_NE(report.skipped[2].reason.find("LeftForeArm"), std::string::npos) << report.skipped[2].reason;
-  EXPECT_EQ(manifest_of(job.out_dir)["skipped"].size(), 3u);
+  EXPECT_EQ(report.skipped[3].name, "e_keyed_positions");
+  EXPECT_NE(report.skipped[3].reason.find("position channels on joints other than the root"), std::string::npos)
+      << report.skipped[3].reason;
+  EXPECT_EQ(manifest_of(job.out_dir)["skipped"].size(), 4u);
   for (const auto& entry : fs::directory_iterator(job.out_dir))
     EXPECT_EQ(entry.path().filename().string().find("b_truncated"), std::string::npos);
 }

@@ -56,6 +56,7 @@ inline motion::Motion first_frames(const motion::Motion& motion, int frames) {
   out.frames = std::min(frames, motion.frames);
   out.rotations.resize(static_cast<std::size_t>(out.frames) * motion.joint_count());
   out.root_positions.resize(static_cast<std::size_t>(out.frames));
+  if (!out.translations.empty()) out.translations.resize(out.rotations.size());
   return out;
 }
 

@@ -12,18 +12,20 @@ namespace dancepro::data {
 DanceArrays dance_arrays(const motion::Motion& motion, const motion::CanonicalJoints& canonical) {
   DanceArrays d;
   d.frames = motion.frames;
+  // One FK pass serves the directions and the root track (bone_directions(motion, …) in two steps).
+  const std::vector<Eigen::Vector3d> relative =
+      motion::select_canonical(motion::root_relative_positions(motion), motion.joint_count(), canonical);
+  const motion::BoneLengths lengths = motion::canonical_bone_lengths(motion.skeleton, canonical);
   d.directions.reserve(static_cast<std::size_t>(motion.frames) * kDirectionChannels);
-  for (const auto& v : motion::bone_directions(motion, canonical))
+  for (const auto& v : motion::bone_directions(relative, lengths))
     d.directions.insert(d.directions.end(), {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())});
   // The root track is the hips' world position: the file's root track where the hips are its
-  // root (AIST++), wherever FK puts them below a reference root.
+  // root (AIST++: they are 0 from it), wherever FK puts them below a reference root.
   d.root_positions.reserve(static_cast<std::size_t>(motion.frames) * 3);
-  const std::vector<Eigen::Vector3d> global = motion::global_positions(motion);
   for (int t = 0; t < motion.frames; ++t) {
-    const Eigen::Vector3d& r = global[motion.index(t, canonical[0])];
+    const Eigen::Vector3d r = motion.root_positions[t] + relative[static_cast<std::size_t>(t) * motion::kCanonicalJointCount];
     d.root_positions.insert(d.root_positions.end(), {static_cast<float>(r.x()), static_cast<float>(r.y()), static_cast<float>(r.z())});
   }
-  const motion::BoneLengths lengths = motion::canonical_bone_lengths(motion.skeleton, canonical);
   for (int b = 0; b < kBoneCount; ++b) d.bone_lengths[b] = static_cast<float>(lengths[b + 1]);
   return d;
 }

@@ -14,6 +14,12 @@ int canonical_role_index(std::string_view role) {
   return it == kCanonicalRoles.end() ? -1 : static_cast<int>(it - kCanonicalRoles.begin());
 }
 
+std::string canonical_role_list(std::span<const int> roles) {
+  std::string out;
+  for (const int c : roles) out += (out.empty() ? "" : ", ") + std::string(kCanonicalRoles[c]);
+  return out;
+}
+
 BoneLengths canonical_bone_lengths(const Skeleton& skeleton, const CanonicalJoints& canonical) {
   const std::vector<Eigen::Vector3d> rest = rest_positions(skeleton);
   BoneLengths lengths{};

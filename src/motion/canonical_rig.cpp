@@ -43,12 +43,6 @@ bool is_ancestor(const Skeleton& skeleton, int ancestor, int joint) {
   return false;
 }
 
-std::string role_list(const std::vector<int>& roles) {
-  std::string out;
-  for (const int c : roles) out += (out.empty() ? "" : ", ") + std::string(kCanonicalRoles[c]);
-  return out;
-}
-
 // The map to use and what it finds; errors name the file and say how to write a map.
 std::pair<JointMap, JointMapMatch> choose_map(const Skeleton& skeleton, const RigOptions& options,
                                               const std::string& source) {
@@ -103,7 +97,7 @@ Roles find_roles(const Skeleton& skeleton, const JointMap& map, const JointMapMa
     for (const int c : missing)
       looked += (looked.empty() ? "" : "; ") + std::string(kCanonicalRoles[c]) + ": " + role_candidates_text(map, c);
     throw Error(source, "no joint for canonical role" + std::string(missing.size() > 1 ? "s " : " ") +
-                            role_list(missing) + " (joint map " + map.source + " looks for " + looked +
+                            canonical_role_list(missing) + " (joint map " + map.source + " looks for " + looked +
                             "); write a joint map that names them (docs/skeletons.md) and pass --skeleton MAP.yaml");
   }
   return roles;
@@ -256,20 +250,14 @@ CanonicalRig make_rig(const Skeleton& skeleton, const RigOptions& options, const
 namespace {
 
 // The facing half of frame_rig, once to_y_up is set: a turn about +y by a multiple of 90° (the
-// facing detected) or onto the given axis.
-void frame_facing(CanonicalRig& rig, const Motion& file_motion, const RigOptions& options, const std::string& source) {
-  rig.facing_turn = Eigen::Quaterniond::Identity();
+// facing detected from `hip_line`, the right hip → left hip vector summed over the dance in the
+// file's world) or onto the given axis.
+void frame_facing(CanonicalRig& rig, const Eigen::Vector3d& hip_line, const RigOptions& options,
+                  const std::string& source) {
   // In the y-up world: the direction the dancer faces, or the given axis turned y-up.
   Eigen::Vector3d forward;
   if (options.facing == "auto") {
-    const Motion motion = to_rig_motion(rig, file_motion);
-    const std::vector<Eigen::Vector3d> p = global_positions(motion);
-    const int n = motion.joint_count();
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (int t = 0; t < motion.frames; ++t) {
-      const Eigen::Vector3d* frame = p.data() + static_cast<std::size_t>(t) * n;
-      sum += (frame[rig.canonical[1]] - frame[rig.canonical[5]]).cross(Eigen::Vector3d::UnitY());
-    }
+    const Eigen::Vector3d sum = (rig.to_y_up * hip_line).cross(Eigen::Vector3d::UnitY());
     // The nearest of ±x, ±z (none when the hips never point anywhere: no turn).
     const double heading = sum.x() == 0 && sum.z() == 0 ? 0 : std::atan2(sum.x(), sum.z());
     const double quarter = std::round(heading / (std::numbers::pi / 2)) * (std::numbers::pi / 2);
@@ -296,17 +284,22 @@ void frame_facing(CanonicalRig& rig, const Motion& file_motion, const RigOptions
 }  // namespace
 
 void frame_rig(CanonicalRig& rig, const Motion& file_motion, const RigOptions& options, const std::string& source) {
+  rig.to_y_up = Eigen::Quaterniond::Identity();
   rig.facing_turn = Eigen::Quaterniond::Identity();
-  if (options.up == "auto") {
-    rig.to_y_up = Eigen::Quaterniond::Identity();
+  // What the detection needs from the dance, summed over its frames in the file's world (one FK
+  // pass for both): the upward direction (feet to spine1) and the hip line (right hip to left).
+  Eigen::Vector3d upward = Eigen::Vector3d::Zero(), hip_line = Eigen::Vector3d::Zero();
+  if (options.up == "auto" || options.facing == "auto") {
     const Motion motion = to_rig_motion(rig, file_motion);
     const std::vector<Eigen::Vector3d> p = global_positions(motion);
-    Eigen::Vector3d upward = Eigen::Vector3d::Zero();
     const int n = motion.joint_count();
     for (int t = 0; t < motion.frames; ++t) {
       const Eigen::Vector3d* frame = p.data() + static_cast<std::size_t>(t) * n;
       upward += frame[rig.canonical[kSpine1]] - 0.5 * (frame[rig.canonical[3]] + frame[rig.canonical[7]]);
+      hip_line += frame[rig.canonical[1]] - frame[rig.canonical[5]];
     }
+  }
+  if (options.up == "auto") {
     Eigen::Index axis = 0;
     if (!(upward.cwiseAbs().maxCoeff(&axis) >= std::cos(std::numbers::pi / 4) * upward.norm()) || upward.norm() == 0)
       throw Error(source, "cannot tell the up axis from the dance (the body is not mostly upright along an axis); pass --up");
@@ -318,7 +311,7 @@ void frame_rig(CanonicalRig& rig, const Motion& file_motion, const RigOptions& o
     rig.up_detected = false;
   }
   rig.to_y_up = Eigen::Quaterniond::FromTwoVectors(axis_vector(rig.up_axis), Eigen::Vector3d::UnitY());
-  frame_facing(rig, file_motion, options, source);
+  frame_facing(rig, hip_line, options, source);
 
   const BoneLengths lengths = canonical_bone_lengths(rig.skeleton, rig.canonical);
   rig.leg_length = lengths[2] + lengths[3];

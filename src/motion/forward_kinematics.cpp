@@ -97,13 +97,6 @@ void forward_kinematics(const Motion& motion, int t, std::span<Eigen::Vector3d> 
                    global);
 }
 
-void forward_kinematics_as_stored(const Skeleton& skeleton,
-                                  std::span<const Eigen::Quaterniond> local,
-                                  const Eigen::Vector3d& root_position,
-                                  std::span<Eigen::Vector3d> positions) {
-  as_stored_frame(skeleton.parents, skeleton.offsets, local, root_position, positions);
-}
-
 std::vector<Eigen::Vector3d> global_positions(const Motion& motion, QuaternionMatrix conversion) {
   return positions_of(motion, conversion, [&](int t) { return motion.root_positions[t]; });
 }

@@ -279,11 +279,9 @@ std::string no_preset_fits(const Skeleton& skeleton) {
   std::string text = "no skeleton preset (" + joint_map_preset_list() + ") finds the canonical joints of this skeleton";
   if (most > 0) {
     const std::vector<int> missing = closest_match.missing();
-    std::string roles;
-    for (const int c : missing) roles += (roles.empty() ? "" : ", ") + std::string(kCanonicalRoles[c]);
     text += ": the closest, " + closest + ", finds " + std::to_string(most) + " of the " +
             std::to_string(kCanonicalJointCount) + " roles";
-    if (!missing.empty()) text += " (none for " + roles + ")";
+    if (!missing.empty()) text += " (none for " + canonical_role_list(missing) + ")";
     if (!closest_match.misplaced.empty())
       text += ", " + std::to_string(closest_match.misplaced.size()) + " of them out of place";
   }

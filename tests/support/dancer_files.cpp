@@ -87,7 +87,7 @@ BvhFile keep_joints(const BvhFile& bvh, const std::vector<std::string>& keep, bo
   std::vector<Eigen::Vector3d> positions(static_cast<std::size_t>(n));
   std::vector<Eigen::Quaterniond> global(static_cast<std::size_t>(n));
   for (int t = 0; t < m.frames; ++t) {
-    motion::forward_kinematics(m.skeleton, m.frame(t), m.root_positions[t], positions, global);
+    motion::forward_kinematics(m, t, positions, global);
     for (std::size_t k = 0; k < old_of_new.size(); ++k) {
       const int parent = layout.joints[k].parent;
       const Eigen::Quaterniond parent_global = parent < 0 ? Eigen::Quaterniond::Identity() : global[old_of_new[parent]];

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -53,6 +54,8 @@ using BoneLengths = std::array<double, kCanonicalJointCount>;
 
 // The canonical role whose name is `role`, or −1.
 int canonical_role_index(std::string_view role);
+// The names of `roles` for messages: "left_fore_arm, left_hand".
+std::string canonical_role_list(std::span<const int> roles);
 
 // Whether canonical joint c ends a chain (no canonical joint has it as parent): the toes, the
 // head and the hand tips — the roles that a skeleton may carry only as End Sites.

@@ -29,9 +29,9 @@
 // the horizontal axis the dancer faces most (the mean of left hip → right hip × up over the dance,
 // snapped to the nearest axis, or given) is +z — the networks' inputs are not invariant to a turn
 // about the vertical, and a dancer facing +x loses a third of the enhancement (docs/skeletons.md
-// §3). An AIST++ dance faces +z within 45° and is not turned. The units (detected from the leg length or given) only
-// scale what is measured in them (foot contact thresholds, reports) — directions and the networks'
-// inputs do not depend on them.
+// §3). An AIST++ dance faces +z within 45° and is not turned. The units (detected from the leg
+// length or given) only scale what is measured in them (foot contact thresholds, reports) —
+// directions and the networks' inputs do not depend on them.
 #pragma once
 
 #include <Eigen/Geometry>

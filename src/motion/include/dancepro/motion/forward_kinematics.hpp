@@ -35,13 +35,6 @@ void forward_kinematics(const Skeleton& skeleton, std::span<const Eigen::Quatern
 void forward_kinematics(const Motion& motion, int t, std::span<Eigen::Vector3d> positions,
                         std::span<Eigen::Quaterniond> global = {});
 
-// One frame with QuaternionMatrix::AsStored: positions only, since the global "rotations" of
-// non-unit quaternions are general matrices.
-void forward_kinematics_as_stored(const Skeleton& skeleton,
-                                  std::span<const Eigen::Quaterniond> local,
-                                  const Eigen::Vector3d& root_position,
-                                  std::span<Eigen::Vector3d> positions);
-
 // All frames, frames × joints. Global: the root translation included.
 std::vector<Eigen::Vector3d> global_positions(
     const Motion& motion, QuaternionMatrix conversion = QuaternionMatrix::Normalised);
